@@ -1,0 +1,20 @@
+# hardSphereFoam: dpmLib (hard-sphere particle library), its unit tests and benchmarks.
+cmake_minimum_required(VERSION 3.18)
+project(hardSphereFoam LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+    set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED)
+
+add_subdirectory(dpmLib)
+
+enable_testing()
+add_subdirectory(tests)
+add_subdirectory(bench)

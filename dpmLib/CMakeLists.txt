@@ -1,0 +1,15 @@
+# dpmLib: plain C++17 hard-sphere particle library (no OpenFOAM inside).
+add_library(dpm STATIC
+    src/collision.cpp
+    src/eventEngine.cpp
+    src/eventQueue.cpp
+    src/externalForce.cpp
+    src/initialParticles.cpp
+    src/neighbourList.cpp
+    src/particles.cpp
+    src/simulation.cpp
+    src/summary.cpp
+)
+target_include_directories(dpm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(dpm PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
+target_compile_options(dpm PRIVATE -Wall -Wextra)

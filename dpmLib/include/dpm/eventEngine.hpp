@@ -1,0 +1,38 @@
+// Event-driven hard-sphere engine: one MD run of binary collisions per time step DT.
+#pragma once
+#include "dpm/box.hpp"
+#include "dpm/engineStats.hpp"
+#include "dpm/eventQueue.hpp"
+#include "dpm/neighbourList.hpp"
+#include "dpm/particles.hpp"
+#include "dpm/settings.hpp"
+
+#include <memory>
+#include <vector>
+
+namespace dpm {
+
+//- Interface the simulation uses; implemented for smooth and rough particles.
+template<int D>
+class EventEngine
+{
+public:
+    virtual ~EventEngine() = default;
+    //- Process all collisions from the current time to tEnd (section 2.2, Fig. 2.3),
+    //  then move every particle to tEnd. Velocities may have changed arbitrarily
+    //  since the last call (external forces): every event is re-predicted first.
+    virtual void advanceTo(double tEnd) = 0;
+    //- Re-predict every particle's next event up to `horizon` (timed in stats).
+    virtual void predictAll(double horizon) = 0;
+    virtual void rebuildLists(double time) = 0;
+    virtual const EngineStats& stats() const = 0;
+    virtual double time() const = 0;
+    //- Check no two particles overlap (brute force over the lists): throws if any do.
+    virtual void checkNoOverlap() const = 0;
+};
+
+template<int D>
+std::unique_ptr<EventEngine<D>> makeEventEngine(ParticleStore<D>& particles, const Settings& s,
+                                                double startTime);
+
+} // namespace dpm

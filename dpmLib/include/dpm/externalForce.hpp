@@ -1,0 +1,39 @@
+// External forces of eq. 2.34 applied as a first-order explicit velocity update each DT.
+#pragma once
+#include "dpm/particles.hpp"
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace dpm {
+
+//- A force acting on particles between collisions. kick() changes velocities by
+//  the impulse of one step and returns the work it did (sum of m a.v dt with the
+//  mid-point velocity, which is exact for a constant acceleration).
+template<int D>
+class ExternalForce
+{
+public:
+    virtual ~ExternalForce() = default;
+    virtual std::string name() const = 0;
+    virtual double kick(ParticleStore<D>& p, double dt) const = 0;
+};
+
+//- The same acceleration for every particle: gravity, or a constant body force.
+template<int D>
+class UniformAcceleration final : public ExternalForce<D>
+{
+public:
+    UniformAcceleration(std::string name, const std::array<double, 3>& a) : name_(std::move(name))
+    { for (int d = 0; d < D; ++d) a_[d] = a[d]; }
+    std::string name() const override { return name_; }
+    double kick(ParticleStore<D>& p, double dt) const override;
+
+private:
+    std::string name_;
+    std::array<double, D> a_{};
+};
+
+} // namespace dpm

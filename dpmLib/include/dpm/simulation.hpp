@@ -1,0 +1,55 @@
+// A particle simulation: particles, event engine and external forces advanced DT by DT.
+#pragma once
+#include "dpm/eventEngine.hpp"
+#include "dpm/externalForce.hpp"
+#include "dpm/initialParticles.hpp"
+#include "dpm/particles.hpp"
+#include "dpm/settings.hpp"
+
+#include <memory>
+#include <vector>
+
+namespace dpm {
+
+//- Throw a dpm::Error naming the setting if any value is out of its range.
+void checkSettings(const Settings& s);
+
+//- Energies of the particle phase at one instant.
+struct EnergySnapshot
+{
+    double kinetic = 0, rotational = 0, potential = 0;
+};
+
+//- Each step (section 2.2): the external forces change all velocities explicitly
+//  (eq. 2.34, first order), then the engine processes the collisions of the step.
+template<int D>
+class Simulation
+{
+public:
+    Simulation(const Settings& s, ParticleStore<D> particles, double startTime = 0.0);
+
+    void step();
+    double time() const { return time_; }
+    const Settings& settings() const { return s_; }
+    ParticleStore<D>& particles() { return p_; }
+    const ParticleStore<D>& particles() const { return p_; }
+    const EngineStats& stats() const { return engine_->stats(); }
+    EventEngine<D>& engine() { return *engine_; }
+    //- Work done by external forces so far.
+    double externalWork() const { return externalWork_; }
+    EnergySnapshot energies() const;
+
+private:
+    Settings s_;
+    ParticleStore<D> p_;
+    std::unique_ptr<EventEngine<D>> engine_;
+    std::vector<std::unique_ptr<ExternalForce<D>>> forces_;
+    double time_, startTime_;
+    long steps_ = 0;
+    double externalWork_ = 0;
+};
+
+//- Whether rotation must be modelled: only when some friction coefficient is non-zero.
+bool needsRotation(const Settings& s);
+
+} // namespace dpm

@@ -1,0 +1,432 @@
+// Event-driven engine: per-particle next events, lazy moves, stale-event invalidation.
+#include "dpm/eventEngine.hpp"
+#include "dpm/collision.hpp"
+#include "dpm/dynamics.hpp"
+#include "dpm/error.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace dpm {
+
+namespace {
+
+//- Partner codes of an event: >= 0 is a particle, walls are -1 - w.
+constexpr int noEvent = -1000;
+constexpr int skinEvent = -999;
+constexpr int wallCode(int w) { return -1 - w; }
+constexpr int wallOf(int code) { return -1 - code; }
+
+double secondsSince(std::chrono::steady_clock::time_point t0)
+{
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+struct Candidate { double time = never; int partner = noEvent; };
+
+} // namespace
+
+template<int D, bool Rough>
+class HardSphereEngine final : public EventEngine<D>
+{
+public:
+    HardSphereEngine(ParticleStore<D>& p, const Settings& s, double startTime);
+
+    void advanceTo(double tEnd) override;
+    void predictAll(double horizon) override;
+    void rebuildLists(double time) override;
+    const EngineStats& stats() const override { return stats_; }
+    double time() const override { return now_; }
+    void checkNoOverlap() const override;
+
+private:
+    // free flight
+    void advance(int i, double T);
+    double pairTime(int i, int j, double horizon, bool& overlapped) const;
+    Candidate ownEvent(int i, double horizon) const;
+    Candidate bestEvent(int i, double horizon, bool& overlapped) const;
+    // event handling
+    void processTop(double horizon);
+    void collidePair(int i, int j);
+    void collideWall(int i, int w);
+    void predictAndImprove(int i, double horizon);
+    void setEvent(int i, const Candidate& c);
+    void checkListDisplacement(double T) const;
+    [[noreturn]] void overlapError(int i, int j, double T) const;
+
+    ParticleStore<D>& p_;
+    Settings s_;
+    Box<D> box_;
+    NeighbourList<D> nlist_;
+    EventQueue queue_;
+    std::array<std::vector<double>, D> rBuild_;   // positions at the last list build
+    std::vector<double> evTime_;
+    std::vector<int> evPartner_;
+    std::vector<unsigned> evPartnerCount_, count_;
+    double now_, nextRebuild_, maxRadius_ = 0, halfSkin2_;
+    bool buildRequested_ = true;
+    std::int64_t collisionsThisStep_ = 0;
+    EngineStats stats_;
+};
+
+template<int D, bool Rough>
+HardSphereEngine<D, Rough>::HardSphereEngine(ParticleStore<D>& p, const Settings& s, double startTime)
+:
+    p_(p), s_(s), box_(s.domain), now_(startTime), nextRebuild_(startTime),
+    halfSkin2_(0.25*s.neighbourList.skin*s.neighbourList.skin)
+{
+    const int n = static_cast<int>(p_.size());
+    for (double R : p_.radius) maxRadius_ = std::max(maxRadius_, R);
+    for (int d = 0; d < D; ++d) rBuild_[d].assign(n, 0.0);
+    evTime_.assign(n, never);
+    evPartner_.assign(n, noEvent);
+    evPartnerCount_.assign(n, 0);
+    count_.assign(n, 0);
+}
+
+template<int D, bool Rough>
+void HardSphereEngine<D, Rough>::advance(int i, double T)
+{
+    const double dt = T - p_.t[i];
+    for (int d = 0; d < D; ++d)
+    {
+        double x = p_.r[d][i] + p_.v[d][i]*dt;
+        const double shift = box_.wrapShift(d, x);
+        p_.r[d][i] = x + shift;
+        rBuild_[d][i] += shift;
+    }
+    p_.t[i] = T;
+}
+
+// Pure function of the two particles' stored states (reference time max(t_i, t_j)),
+// so the result does not depend on when, or from which side, it is computed.
+template<int D, bool Rough>
+double HardSphereEngine<D, Rough>::pairTime(int i, int j, double horizon, bool& overlapped) const
+{
+    const double ti = p_.t[i], tj = p_.t[j];
+    const double tref = ti > tj ? ti : tj;
+    double rr = 0, rv = 0, vv = 0;
+    for (int d = 0; d < D; ++d)
+    {
+        const double vi = p_.v[d][i], vj = p_.v[d][j];
+        const double dx = box_.minImage(d, (p_.r[d][i] + vi*(tref - ti)) - (p_.r[d][j] + vj*(tref - tj)));
+        const double dv = vi - vj;
+        rr += dx*dx; rv += dx*dv; vv += dv*dv;
+    }
+    const double sigma = p_.radius[i] + p_.radius[j];
+    bool over = false;
+    const double dt = pairCollisionTime(rr, rv, vv, sigma*sigma, horizon - tref, over);
+    if (over) overlapped = true;
+    return tref + dt;
+}
+
+template<int D, bool Rough>
+Candidate HardSphereEngine<D, Rough>::ownEvent(int i, double horizon) const
+{
+    Candidate best;
+    const double ti = p_.t[i], R = p_.radius[i];
+    for (int w = 0; w < Box<D>::nWallsMax; ++w)
+    {
+        if (!box_.hasWall(w)) continue;
+        const int d = w/2;
+        const double dt = wallCollisionTime(box_.wallDistance(w, p_.r[d][i]) - R,
+                                            Box<D>::wallApproach(w, p_.v[d][i]));
+        if (ti + dt < best.time) best = {ti + dt, wallCode(w)};
+    }
+    if (s_.neighbourList.rebuildOnSkinExit)
+    {
+        double dd = 0, dv = 0, vv = 0;
+        for (int d = 0; d < D; ++d)
+        {
+            const double x = p_.r[d][i] - rBuild_[d][i], v = p_.v[d][i];
+            dd += x*x; dv += x*v; vv += v*v;
+        }
+        const double dt = exitTime(dd, dv, vv, halfSkin2_);
+        if (ti + dt < best.time) best = {ti + dt, skinEvent};
+    }
+    if (best.time > horizon) best = Candidate{};
+    return best;
+}
+
+template<int D, bool Rough>
+Candidate HardSphereEngine<D, Rough>::bestEvent(int i, double horizon, bool& overlapped) const
+{
+    Candidate best = ownEvent(i, horizon);
+    for (const int* k = nlist_.begin(i); k != nlist_.end(i); ++k)
+    {
+        const double tc = pairTime(i, *k, horizon, overlapped);
+        if (tc < best.time) best = {tc, *k};
+    }
+    return best;
+}
+
+template<int D, bool Rough>
+void HardSphereEngine<D, Rough>::setEvent(int i, const Candidate& c)
+{
+    evTime_[i] = c.time;
+    evPartner_[i] = c.partner;
+    evPartnerCount_[i] = c.partner >= 0 ? count_[c.partner] : 0;
+}
+
+template<int D, bool Rough>
+void HardSphereEngine<D, Rough>::predictAll(double horizon)
+{
+    const auto t0 = std::chrono::steady_clock::now();
+    const int n = static_cast<int>(p_.size());
+    std::atomic<int> overlapI{-1};
+    #pragma omp parallel for schedule(static)
+    for (int i = 0; i < n; ++i)
+    {
+        bool overlapped = false;
+        const Candidate c = bestEvent(i, horizon, overlapped);
+        if (overlapped) overlapI = i;
+        evTime_[i] = c.time;
+        evPartner_[i] = c.partner;
+    }
+    if (overlapI >= 0)
+    {
+        const int i = overlapI;
+        for (const int* k = nlist_.begin(i); k != nlist_.end(i); ++k)
+        {
+            bool over = false;
+            pairTime(i, *k, never, over);
+            if (over) overlapError(i, *k, std::max(p_.t[i], p_.t[*k]));
+        }
+    }
+    for (int i = 0; i < n; ++i) evPartnerCount_[i] = evPartner_[i] >= 0 ? count_[evPartner_[i]] : 0;
+    queue_.assign(evTime_);
+    stats_.pairPredictions += static_cast<std::int64_t>(nlist_.totalEntries());
+    stats_.predictSeconds += secondsSince(t0);
+}
+
+template<int D, bool Rough>
+void HardSphereEngine<D, Rough>::predictAndImprove(int i, double horizon)
+{
+    Candidate best = ownEvent(i, horizon);
+    bool overlapped = false;
+    for (const int* k = nlist_.begin(i); k != nlist_.end(i); ++k)
+    {
+        const int j = *k;
+        const double tc = pairTime(i, j, horizon, overlapped);
+        if (overlapped) overlapError(i, j, now_);
+        if (tc == never) continue;
+        if (tc < best.time) best = {tc, j};
+        if (tc < evTime_[j])
+        {
+            setEvent(j, {tc, i});
+            queue_.update(j, tc);
+        }
+    }
+    setEvent(i, best);
+    queue_.update(i, best.time);
+}
+
+template<int D, bool Rough>
+void HardSphereEngine<D, Rough>::checkListDisplacement(double T) const
+{
+    const double limit2 = halfSkin2_;
+    for (std::size_t i = 0; i < p_.size(); ++i)
+    {
+        double dd = 0;
+        for (int d = 0; d < D; ++d)
+        {
+            const double x = p_.positionAt(d, i, T) - rBuild_[d][i];
+            dd += x*x;
+        }
+        if (dd > limit2)
+        {
+            std::ostringstream os;
+            os << "neighbour list too small: particle " << p_.id[i] << " moved " << std::sqrt(dd)
+               << " m since the last list update at t <= " << T << " s, more than skin/2 = "
+               << std::sqrt(limit2) << " m, so collisions may have been missed. Increase "
+               << "neighbourList skin, decrease updateInterval or set rebuildOnSkinExit yes";
+            throw Error(os.str());
+        }
+    }
+}
+
+template<int D, bool Rough>
+void HardSphereEngine<D, Rough>::rebuildLists(double T)
+{
+    const auto t0 = std::chrono::steady_clock::now();
+    if (!buildRequested_ && !s_.neighbourList.rebuildOnSkinExit) checkListDisplacement(T);
+    for (int d = 0; d < D; ++d)
+        for (std::size_t i = 0; i < p_.size(); ++i) rBuild_[d][i] = p_.positionAt(d, i, T);
+    nlist_.build(box_, rBuild_, p_.radius, maxRadius_, s_.neighbourList.skin);
+    buildRequested_ = false;
+    ++stats_.listBuilds;
+    stats_.listSeconds += secondsSince(t0);
+}
+
+template<int D, bool Rough>
+void HardSphereEngine<D, Rough>::collidePair(int i, int j)
+{
+    Vec<D> n;
+    for (int d = 0; d < D; ++d) n[d] = box_.minImage(d, p_.r[d][i] - p_.r[d][j]);
+    n.normalize();
+    Body<D> a, b;
+    auto load = [&](Body<D>& body, int k)
+    {
+        for (int d = 0; d < D; ++d) body.v[d] = p_.v[d][k];
+        if constexpr (Rough) for (int c = 0; c < rotationComponents<D>; ++c) body.omega[c] = p_.omega[c][k];
+        body.invMass = p_.invMass[k];
+        body.invInertia = 1.0/p_.inertia[k];
+        body.radius = p_.radius[k];
+    };
+    auto store = [&](const Body<D>& body, int k)
+    {
+        for (int d = 0; d < D; ++d) p_.v[d][k] = body.v[d];
+        if constexpr (Rough) for (int c = 0; c < rotationComponents<D>; ++c) p_.omega[c][k] = body.omega[c];
+    };
+    load(a, i);
+    load(b, j);
+    const auto out = collide<D, Rough>(a, b, n, s_.particleParticle, s_.minco);
+    store(a, i);
+    store(b, j);
+    stats_.dissipation.particleNormal += out.dissipatedNormal;
+    stats_.dissipation.particleTangential += out.dissipatedTangential;
+    ++stats_.particleCollisions;
+}
+
+template<int D, bool Rough>
+void HardSphereEngine<D, Rough>::collideWall(int i, int w)
+{
+    Vec<D> n = Vec<D>::Zero();
+    n[w/2] = Box<D>::wallNormalSign(w);
+    Body<D> a, wall;
+    for (int d = 0; d < D; ++d) a.v[d] = p_.v[d][i];
+    if constexpr (Rough) for (int c = 0; c < rotationComponents<D>; ++c) a.omega[c] = p_.omega[c][i];
+    a.invMass = p_.invMass[i];
+    a.invInertia = 1.0/p_.inertia[i];
+    a.radius = p_.radius[i];
+    const auto out = collide<D, Rough>(a, wall, n, s_.particleWall, s_.minco);
+    for (int d = 0; d < D; ++d) p_.v[d][i] = a.v[d];
+    if constexpr (Rough) for (int c = 0; c < rotationComponents<D>; ++c) p_.omega[c][i] = a.omega[c];
+    stats_.dissipation.wallNormal += out.dissipatedNormal;
+    stats_.dissipation.wallTangential += out.dissipatedTangential;
+    ++stats_.wallCollisions;
+}
+
+template<int D, bool Rough>
+void HardSphereEngine<D, Rough>::processTop(double horizon)
+{
+    const int i = queue_.top();
+    const double T = queue_.topTime();
+    const int partner = evPartner_[i];
+    now_ = std::max(now_, T);
+    if (partner >= 0)
+    {
+        if (count_[partner] != evPartnerCount_[i])
+        {
+            ++stats_.staleEvents;
+            bool overlapped = false;
+            const Candidate c = bestEvent(i, horizon, overlapped);
+            if (overlapped) overlapError(i, c.partner >= 0 ? c.partner : i, now_);
+            setEvent(i, c);
+            queue_.update(i, c.time);
+            return;
+        }
+        advance(i, T);
+        advance(partner, T);
+        collidePair(i, partner);
+        ++count_[i];
+        ++count_[partner];
+        predictAndImprove(i, horizon);
+        predictAndImprove(partner, horizon);
+    }
+    else if (partner == skinEvent)
+    {
+        ++stats_.forcedListBuilds;
+        rebuildLists(T);
+        predictAll(horizon);
+        return;
+    }
+    else
+    {
+        advance(i, T);
+        collideWall(i, wallOf(partner));
+        ++count_[i];
+        predictAndImprove(i, horizon);
+    }
+    if (++collisionsThisStep_ > s_.maxCollisionsPerParticleStep*static_cast<double>(p_.size()))
+    {
+        std::ostringstream os;
+        os << "inelastic collapse: more than " << s_.maxCollisionsPerParticleStep
+           << " collisions per particle in the step ending at " << horizon << " s (last: particle "
+           << p_.id[i] << " at t = " << T << " s). Raise minco (now " << s_.minco
+           << " m/s) or maxCollisionsPerParticleStep";
+        throw Error(os.str());
+    }
+}
+
+template<int D, bool Rough>
+void HardSphereEngine<D, Rough>::advanceTo(double tEnd)
+{
+    collisionsThisStep_ = 0;
+    while (true)
+    {
+        if (buildRequested_ || now_ >= nextRebuild_)
+        {
+            rebuildLists(now_);
+            nextRebuild_ = now_ + s_.neighbourList.updateInterval;
+        }
+        const double horizon = std::min(tEnd, nextRebuild_);
+        predictAll(horizon);
+        const auto t0 = std::chrono::steady_clock::now();
+        while (queue_.topTime() <= horizon) processTop(horizon);
+        stats_.eventSeconds += secondsSince(t0);
+        now_ = horizon;
+        if (horizon >= tEnd) break;
+    }
+    for (int i = 0; i < static_cast<int>(p_.size()); ++i) advance(i, tEnd);
+    if (!s_.neighbourList.rebuildOnSkinExit) checkListDisplacement(tEnd);
+    stats_.maxCollisionsInStep = std::max(stats_.maxCollisionsInStep, collisionsThisStep_);
+    ++stats_.steps;
+}
+
+template<int D, bool Rough>
+void HardSphereEngine<D, Rough>::checkNoOverlap() const
+{
+    for (int i = 0; i < static_cast<int>(p_.size()); ++i)
+        for (const int* k = nlist_.begin(i); k != nlist_.end(i); ++k)
+        {
+            bool over = false;
+            pairTime(i, *k, never, over);
+            if (over) overlapError(i, *k, std::max(p_.t[i], p_.t[*k]));
+        }
+}
+
+template<int D, bool Rough>
+void HardSphereEngine<D, Rough>::overlapError(int i, int j, double T) const
+{
+    double rr = 0;
+    for (int d = 0; d < D; ++d)
+    {
+        const double dx = box_.minImage(d, p_.positionAt(d, i, T) - p_.positionAt(d, j, T));
+        rr += dx*dx;
+    }
+    const double sigma = p_.radius[i] + p_.radius[j];
+    std::ostringstream os;
+    os << "particles " << p_.id[i] << " and " << p_.id[j] << " overlap at t = " << T
+       << " s (centre distance " << std::sqrt(rr) << " m, contact distance " << sigma
+       << " m): a collision was missed. Increase neighbourList skin or set rebuildOnSkinExit yes"
+       << " (or check the initial particle positions)";
+    throw Error(os.str());
+}
+
+template<int D>
+std::unique_ptr<EventEngine<D>> makeEventEngine(ParticleStore<D>& particles, const Settings& s,
+                                                double startTime)
+{
+    if (particles.rotating)
+        return std::make_unique<HardSphereEngine<D, true>>(particles, s, startTime);
+    return std::make_unique<HardSphereEngine<D, false>>(particles, s, startTime);
+}
+
+template std::unique_ptr<EventEngine<2>> makeEventEngine(ParticleStore<2>&, const Settings&, double);
+template std::unique_ptr<EventEngine<3>> makeEventEngine(ParticleStore<3>&, const Settings&, double);
+
+} // namespace dpm

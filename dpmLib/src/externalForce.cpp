@@ -1,0 +1,27 @@
+// Uniform acceleration (gravity, constant body force) kicks.
+#include "dpm/externalForce.hpp"
+
+namespace dpm {
+
+template<int D>
+double UniformAcceleration<D>::kick(ParticleStore<D>& p, double dt) const
+{
+    double work = 0;
+    for (int d = 0; d < D; ++d)
+    {
+        if (a_[d] == 0.0) continue;
+        const double dv = a_[d]*dt;
+        auto& v = p.v[d];
+        for (std::size_t i = 0; i < p.size(); ++i)
+        {
+            work += p.mass[i]*dv*(v[i] + 0.5*dv);
+            v[i] += dv;
+        }
+    }
+    return work;
+}
+
+template class UniformAcceleration<2>;
+template class UniformAcceleration<3>;
+
+} // namespace dpm

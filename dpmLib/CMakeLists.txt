@@ -6,6 +6,7 @@ add_library(dpm STATIC
     src/externalForce.cpp
     src/initialParticles.cpp
     src/neighbourList.cpp
+    src/particleRun.cpp
     src/particles.cpp
     src/simulation.cpp
     src/summary.cpp

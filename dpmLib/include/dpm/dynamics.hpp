@@ -37,13 +37,14 @@ inline double wallCollisionTime(double gap, double approach)
     return gap > 0.0 ? gap/approach : 0.0;
 }
 
-//- Time until |d + v t| reaches `limit` for a displacement d already inside it.
+//- Time at which |d + v t| grows through `limit` (the later root: a lazily moved
+//  particle may start outside and pass through the sphere before leaving it).
 inline double exitTime(double dd, double dv, double vv, double limit2)
 {
     if (vv == 0.0) return never;
-    const double c = dd - limit2;
-    if (c >= 0.0) return 0.0;
-    return (-dv + std::sqrt(dv*dv - vv*c))/vv;
+    const double disc = dv*dv - vv*(dd - limit2);
+    if (disc < 0.0) return 0.0;
+    return (-dv + std::sqrt(disc))/vv;
 }
 
 } // namespace dpm

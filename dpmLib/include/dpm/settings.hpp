@@ -63,7 +63,7 @@ struct Settings
 //- How initial particles are placed.
 struct InitialFill
 {
-    enum class Type { randomFill, packedBed };
+    enum class Type { randomFill, packedBed, list };
     Type type = Type::randomFill;
     std::array<double, 3> regionLo{0, 0, 0};  // randomFill region (defaults to domain)
     std::array<double, 3> regionHi{0, 0, 0};
@@ -74,6 +74,7 @@ struct InitialFill
     double packedGap = 0.01;              // packedBed: gap between lattice neighbours / diameter
     unsigned long seed = 1;
     int species = 0;
+    std::vector<std::array<double, 3>> positions, velocities;   // Type::list
 };
 
 } // namespace dpm

@@ -1,0 +1,47 @@
+// Shared set-ups for engine tests: periodic gases, boxes with walls, hand-placed particles.
+#pragma once
+#include "dpm/simulation.hpp"
+
+#include <cmath>
+
+namespace dpmTest {
+
+//- Periodic 2-D or 3-D box of N particles of diameter d at solids fraction phi.
+inline dpm::Settings periodicGas(int D, long N, double phi, double d, double e, double mu,
+                                 dpm::InitialFill& fill, double T = 1.0)
+{
+    dpm::Settings s;
+    s.domain.dimension = D;
+    const double R = 0.5*d;
+    const double measure = N*(D == 2 ? M_PI*R*R : 4.0/3.0*M_PI*R*R*R)/phi;
+    const double L = std::pow(measure, 1.0/D);
+    for (int k = 0; k < D; ++k) { s.domain.lo[k] = 0; s.domain.hi[k] = L; s.domain.periodic[k] = true; }
+    s.species[0].radius = R;
+    s.species[0].density = 1000;
+    s.particleParticle = {e, mu, 0.0};
+    s.particleWall = {e, mu, 0.0};
+    s.minco = 0;
+    s.neighbourList.skin = 0.3*d;
+    s.deltaT = 0.05*d/std::sqrt(T);
+    fill.nParticles = N;
+    fill.granularTemperature = T;
+    fill.seed = 42;
+    return s;
+}
+
+template<int D>
+dpm::Simulation<D> makeSimulation(const dpm::Settings& s, const dpm::InitialFill& fill)
+{
+    return dpm::Simulation<D>(s, dpm::generateParticles<D>(s, fill, dpm::needsRotation(s)));
+}
+
+//- Granular temperature <|v|^2>/D (equal masses).
+template<int D>
+double temperature(const dpm::ParticleStore<D>& p)
+{
+    double s = 0;
+    for (int d = 0; d < D; ++d) for (double v : p.v[d]) s += v*v;
+    return s/(D*p.size());
+}
+
+} // namespace dpmTest

@@ -1,0 +1,224 @@
+// Reading constant/dpmProperties into dpm::Settings and dpm::InitialFill.
+#include "dpmDictionary.H"
+#include "Enum.H"
+#include "Switch.H"
+#include "vectorList.H"
+
+#include "dpm/collision.hpp"
+#include "dpm/error.hpp"
+
+namespace
+{
+
+using namespace Foam;
+
+const Enum<dpm::InitialFill::Type> fillTypeNames
+({
+    {dpm::InitialFill::Type::randomFill, "randomFill"},
+    {dpm::InitialFill::Type::packedBed, "packedBed"},
+    {dpm::InitialFill::Type::list, "list"},
+});
+
+std::array<double, 3> toArray(const vector& v) { return {v.x(), v.y(), v.z()}; }
+
+//- A scalar that must lie in [lo, hi].
+scalar readInRange(const dictionary& dict, const word& key, scalar lo, scalar hi, scalar deflt, bool required)
+{
+    const scalar value = required ? dict.get<scalar>(key) : dict.getOrDefault<scalar>(key, deflt);
+    if (!(value >= lo && value <= hi))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Keyword " << key << " = " << value << " in " << dict.name()
+            << " is outside its range [" << lo << ", " << hi << "]"
+            << exit(FatalIOError);
+    }
+    return value;
+}
+
+dpm::CollisionCoefficients readCoefficients(const dictionary& dict)
+{
+    dpmDictionary::checkKeywords(dict, {"e", "mu", "beta0"});
+    dpm::CollisionCoefficients c;
+    c.e = readInRange(dict, "e", 0, 1, 1, true);                  // eq. 2.17
+    c.mu = readInRange(dict, "mu", 0, GREAT, 0, false);           // eq. 2.18
+    c.beta0 = readInRange(dict, "beta0", 0, 1, 0, false);         // eq. 2.19
+    return c;
+}
+
+void readDomain(const dictionary& dict, dpm::Settings& s)
+{
+    dpmDictionary::checkKeywords(dict, {"min", "max", "periodic"});
+    s.domain.lo = toArray(dict.get<vector>("min"));
+    s.domain.hi = toArray(dict.get<vector>("max"));
+    const wordList periodic(dict.getOrDefault<wordList>("periodic", wordList()));
+    const wordList axes({"x", "y", "z"});
+    for (const word& axis : periodic)
+    {
+        const label d = axes.find(axis);
+        if (d < 0 || d >= s.domain.dimension)
+        {
+            FatalIOErrorInFunction(dict)
+                << "periodic direction " << axis << " in " << dict.name() << " is not one of "
+                << SubList<word>(axes, s.domain.dimension) << exit(FatalIOError);
+        }
+        s.domain.periodic[d] = true;
+    }
+    for (label d = 0; d < s.domain.dimension; ++d)
+    {
+        if (!(s.domain.hi[d] > s.domain.lo[d]))
+        {
+            FatalIOErrorInFunction(dict)
+                << "max must exceed min in every direction in " << dict.name() << exit(FatalIOError);
+        }
+    }
+}
+
+void readSpecies(const dictionary& dict, dpm::Settings& s)
+{
+    s.species.clear();
+    for (const entry& e : dict)
+    {
+        if (!e.isDict())
+        {
+            FatalIOErrorInFunction(dict)
+                << "species entry " << e.keyword() << " in " << dict.name()
+                << " must be a dictionary { diameter ...; density ...; }" << exit(FatalIOError);
+        }
+        const dictionary& sd = e.dict();
+        dpmDictionary::checkKeywords(sd, {"diameter", "density"});
+        dpm::Species sp;
+        sp.name = e.keyword();
+        sp.radius = 0.5*readInRange(sd, "diameter", SMALL, GREAT, 0, true);
+        sp.density = readInRange(sd, "density", SMALL, GREAT, 0, true);
+        s.species.push_back(sp);
+    }
+    if (s.species.empty())
+    {
+        FatalIOErrorInFunction(dict) << "no species in " << dict.name() << exit(FatalIOError);
+    }
+}
+
+void readNeighbourList(const dictionary& dict, dpm::Settings& s)
+{
+    dpmDictionary::checkKeywords(dict, {"skin", "updateInterval", "rebuildOnSkinExit"});
+    double dMax = 0;
+    for (const auto& sp : s.species) dMax = std::max(dMax, 2.0*sp.radius);
+    const scalar skin = dict.getOrDefault<scalar>("skin", 0.5);
+    if (!(skin > 0))
+    {
+        FatalIOErrorInFunction(dict)
+            << "neighbour list too small: skin = " << skin << " (in particle diameters) in "
+            << dict.name() << " must be > 0 (typical 0.2 to 1)" << exit(FatalIOError);
+    }
+    s.neighbourList.skin = skin*dMax;
+    s.neighbourList.updateInterval =
+        readInRange(dict, "updateInterval", VSMALL, GREAT, GREAT, false);
+    s.neighbourList.rebuildOnSkinExit = dict.getOrDefault<Switch>("rebuildOnSkinExit", true);
+}
+
+} // End anonymous namespace
+
+
+void Foam::dpmDictionary::checkKeywords(const dictionary& dict, const wordList& allowed)
+{
+    for (const entry& e : dict)
+    {
+        if (!allowed.found(e.keyword()))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Unknown keyword " << e.keyword() << " in " << dict.name() << nl
+                << "Valid keywords: " << allowed << exit(FatalIOError);
+        }
+    }
+}
+
+
+dpm::Settings Foam::dpmDictionary::readSettings
+(
+    const dictionary& dict,
+    const vector& g,
+    scalar deltaT
+)
+{
+    checkKeywords
+    (
+        dict,
+        {"dimension", "domain", "species", "collision", "neighbourList",
+         "externalAcceleration", "initialParticles", "nThreads", "progressInterval"}
+    );
+    dpm::Settings s;
+    s.domain.dimension = dict.get<label>("dimension");
+    if (s.domain.dimension != 2 && s.domain.dimension != 3)
+    {
+        FatalIOErrorInFunction(dict)
+            << "dimension " << s.domain.dimension << " in " << dict.name()
+            << " must be 2 (disks in the x-y plane) or 3" << exit(FatalIOError);
+    }
+    readDomain(dict.subDict("domain"), s);
+    readSpecies(dict.subDict("species"), s);
+    const dictionary& coll = dict.subDict("collision");
+    checkKeywords(coll, {"particleParticle", "particleWall", "minco", "maxCollisionsPerParticleStep"});
+    s.particleParticle = readCoefficients(coll.subDict("particleParticle"));
+    s.particleWall = readCoefficients(coll.subDict("particleWall"));
+    s.minco = readInRange(coll, "minco", 0, GREAT, 1e-4, false);
+    s.maxCollisionsPerParticleStep = readInRange(coll, "maxCollisionsPerParticleStep", 1, GREAT, 1e4, false);
+    readNeighbourList(dict.subOrEmptyDict("neighbourList"), s);
+    s.gravity = toArray(g);
+    s.externalAcceleration = toArray(dict.getOrDefault<vector>("externalAcceleration", Zero));
+    s.deltaT = deltaT;
+    s.nThreads = dict.getOrDefault<label>("nThreads", 0);
+    return s;
+}
+
+
+dpm::InitialFill Foam::dpmDictionary::readInitialFill
+(
+    const dictionary& dpmProperties,
+    const dpm::Settings& s
+)
+{
+    const dictionary& dict = dpmProperties.subDict("initialParticles");
+    checkKeywords
+    (
+        dict,
+        {"type", "species", "nParticles", "solidsFraction", "granularTemperature", "seed",
+         "region", "gap", "positions", "velocities"}
+    );
+    dpm::InitialFill f;
+    f.type = fillTypeNames.get("type", dict);
+    const word speciesName = dict.getOrDefault<word>("species", word(s.species[0].name));
+    f.species = -1;
+    for (size_t k = 0; k < s.species.size(); ++k) if (s.species[k].name == speciesName) f.species = k;
+    if (f.species < 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "species " << speciesName << " in " << dict.name() << " is not defined in species {}"
+            << exit(FatalIOError);
+    }
+    f.nParticles = dict.getOrDefault<label>("nParticles", 0);
+    f.solidsFraction = readInRange(dict, "solidsFraction", 0, 1, 0, false);
+    f.granularTemperature = readInRange(dict, "granularTemperature", 0, GREAT, 0, false);
+    f.seed = dict.getOrDefault<label>("seed", 1);
+    f.packedGap = readInRange(dict, "gap", 0, 1, 0.01, false);
+    if (dict.found("region"))
+    {
+        const dictionary& r = dict.subDict("region");
+        checkKeywords(r, {"min", "max"});
+        f.regionGiven = true;
+        f.regionLo = toArray(r.get<vector>("min"));
+        f.regionHi = toArray(r.get<vector>("max"));
+    }
+    if (f.type == dpm::InitialFill::Type::list)
+    {
+        for (const vector& x : dict.get<vectorList>("positions")) f.positions.push_back(toArray(x));
+        for (const vector& v : dict.getOrDefault<vectorList>("velocities", vectorList()))
+            f.velocities.push_back(toArray(v));
+    }
+    else if (f.nParticles <= 0 && f.solidsFraction <= 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "give nParticles > 0 or solidsFraction in (0, 1] in " << dict.name()
+            << exit(FatalIOError);
+    }
+    return f;
+}

@@ -1,0 +1,40 @@
+/*---------------------------------------------------------------------------*\
+Namespace
+    Foam::dpmDictionary
+
+Description
+    Translates constant/dpmProperties (OpenFOAM dictionary syntax) into dpmLib's
+    plain C++ settings. Unknown keywords and out-of-range values are fatal IO
+    errors naming the file, the keyword and the allowed values or range.
+
+SourceFiles
+    dpmDictionary.C
+\*---------------------------------------------------------------------------*/
+
+#ifndef dpmDictionary_H
+#define dpmDictionary_H
+
+#include "dictionary.H"
+#include "vector.H"
+#include "wordList.H"
+
+#include "dpm/settings.hpp"
+
+namespace Foam
+{
+namespace dpmDictionary
+{
+
+//- Fatal IO error if `dict` holds a keyword not in `allowed`.
+void checkKeywords(const dictionary& dict, const wordList& allowed);
+
+//- Particle settings from dpmProperties, gravity g and the time step deltaT.
+dpm::Settings readSettings(const dictionary& dpmProperties, const vector& g, scalar deltaT);
+
+//- The initialParticles sub-dictionary.
+dpm::InitialFill readInitialFill(const dictionary& dpmProperties, const dpm::Settings& settings);
+
+} // End namespace dpmDictionary
+} // End namespace Foam
+
+#endif

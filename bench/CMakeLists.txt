@@ -1,1 +1,3 @@
-# benchmarks
+# Benchmarks: programs that print figures (`name: value`), never timed tests.
+add_executable(collisionBenchmark collisionBenchmark.cpp)
+target_link_libraries(collisionBenchmark PRIVATE dpm)

@@ -79,7 +79,11 @@ HardSphereEngine<D, Rough>::HardSphereEngine(ParticleStore<D>& p, const Settings
     halfSkin2_(0.25*s.neighbourList.skin*s.neighbourList.skin)
 {
     const int n = static_cast<int>(p_.size());
-    for (double R : p_.radius) maxRadius_ = std::max(maxRadius_, R);
+    double minRadius = p_.radius.empty() ? 1.0 : p_.radius[0];
+    for (double R : p_.radius) { maxRadius_ = std::max(maxRadius_, R); minRadius = std::min(minRadius, R); }
+    const int capacity = s.neighbourList.capacity > 0 ? s.neighbourList.capacity
+        : defaultNeighbourCapacity(D, minRadius, maxRadius_, s.neighbourList.skin);
+    nlist_.init(box_, n, capacity, maxRadius_, s.neighbourList.skin);
     for (int d = 0; d < D; ++d) rBuild_[d].assign(n, 0.0);
     evTime_.assign(n, never);
     evPartner_.assign(n, noEvent);
@@ -255,7 +259,7 @@ void HardSphereEngine<D, Rough>::rebuildLists(double T)
     if (!buildRequested_ && !s_.neighbourList.rebuildOnSkinExit) checkListDisplacement(T);
     for (int d = 0; d < D; ++d)
         for (std::size_t i = 0; i < p_.size(); ++i) rBuild_[d][i] = p_.positionAt(d, i, T);
-    nlist_.build(box_, rBuild_, p_.radius, maxRadius_, s_.neighbourList.skin);
+    nlist_.buildAll(rBuild_, p_.radius);
     buildRequested_ = false;
     ++stats_.listBuilds;
     stats_.listSeconds += secondsSince(t0);
@@ -339,9 +343,12 @@ void HardSphereEngine<D, Rough>::processTop(double horizon)
     }
     else if (partner == skinEvent)
     {
+        // i left its skin sphere: remake its list around where it is now
         ++stats_.forcedListBuilds;
-        rebuildLists(T);
-        predictAll(horizon);
+        std::array<double, D> x{};
+        for (int d = 0; d < D; ++d) { x[d] = p_.positionAt(d, i, T); rBuild_[d][i] = x[d]; }
+        nlist_.relocate(i, x, p_.radius);
+        predictAndImprove(i, horizon);
         return;
     }
     else

@@ -202,7 +202,11 @@ void validateParticles(const ParticleStore<D>& p, const Box<D>& box, const std::
             throw Error(where + ": particle " + std::to_string(p.id[i]) + " " + os.str());
     }
     NeighbourList<D> contacts;
-    contacts.build(box, p.r, p.radius, maxR, 0.0);
+    double minR = maxR;
+    for (double R : p.radius) minR = std::min(minR, R);
+    const double skin = 1e-9*maxR;
+    contacts.init(box, static_cast<int>(p.size()), defaultNeighbourCapacity(D, minR, maxR, skin), maxR, skin);
+    contacts.buildAll(p.r, p.radius);
     for (int i = 0; i < static_cast<int>(p.size()); ++i)
         for (const int* k = contacts.begin(i); k != contacts.end(i); ++k)
         {

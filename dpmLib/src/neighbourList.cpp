@@ -1,19 +1,27 @@
-// Cell-list construction of the Verlet neighbour lists.
+// Neighbour lists: cell-grid binning of list centres, global builds and local relocations.
 #include "dpm/neighbourList.hpp"
 #include "dpm/error.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <sstream>
 
 namespace dpm {
 
-template<int D>
-void NeighbourList<D>::binParticles(const Box<D>& box, const std::array<std::vector<double>, D>& p,
-                                    double cutoff)
+int defaultNeighbourCapacity(int dimension, double minRadius, double maxRadius, double skin)
 {
-    const int n = static_cast<int>(p[0].size());
+    const double reach = (2.0*maxRadius + skin + minRadius)/minRadius;
+    const double packing = dimension == 2 ? 0.907 : 0.741;
+    return static_cast<int>(std::ceil(packing*std::pow(reach, dimension))) + 4;
+}
+
+template<int D>
+void NeighbourList<D>::init(const Box<D>& box, int n, int capacity, double maxRadius, double skin)
+{
+    box_ = box;
+    skin_ = skin;
+    capacity_ = capacity;
+    const double cutoff = 2.0*maxRadius + skin;
     int nTotal = 1;
     for (int d = 0; d < D; ++d)
     {
@@ -28,105 +36,166 @@ void NeighbourList<D>::binParticles(const Box<D>& box, const std::array<std::vec
         nCells_[d] = std::max(1, static_cast<int>(std::floor(box.length[d]/cutoff)));
         invCellSize_[d] = nCells_[d]/box.length[d];
         nTotal *= nCells_[d];
+        c_[d].assign(n, 0.0);
     }
-    cellOf_.resize(n);
-    cellStart_.assign(nTotal + 1, 0);
-    for (int i = 0; i < n; ++i)
+    head_.assign(nTotal, -1);
+    next_.assign(n, -1);
+    prev_.assign(n, -1);
+    cellOf_.assign(n, -1);
+    list_.assign(static_cast<std::size_t>(n)*capacity_, -1);
+    count_.assign(n, 0);
+    total_ = 0;
+}
+
+template<int D>
+int NeighbourList<D>::cellIndex(const std::array<double, D>& x) const
+{
+    int c = 0;
+    for (int d = D - 1; d >= 0; --d)
     {
-        int c = 0;
-        for (int d = D - 1; d >= 0; --d)
-        {
-            const double x = p[d][i] + box.wrapShift(d, p[d][i]);
-            const int k = std::clamp(static_cast<int>((x - box.lo[d])*invCellSize_[d]), 0, nCells_[d] - 1);
-            c = c*nCells_[d] + k;
-        }
-        cellOf_[i] = c;
-        ++cellStart_[c + 1];
+        const int k = std::clamp(static_cast<int>((x[d] - box_.lo[d])*invCellSize_[d]), 0, nCells_[d] - 1);
+        c = c*nCells_[d] + k;
     }
-    std::partial_sum(cellStart_.begin(), cellStart_.end(), cellStart_.begin());
-    cellParticles_.resize(n);
-    std::vector<int> fill(cellStart_.begin(), cellStart_.end() - 1);
-    for (int i = 0; i < n; ++i) cellParticles_[fill[cellOf_[i]]++] = i;
+    return c;
+}
+
+template<int D>
+void NeighbourList<D>::insertInCell(int i, int cell)
+{
+    cellOf_[i] = cell;
+    prev_[i] = -1;
+    next_[i] = head_[cell];
+    if (head_[cell] >= 0) prev_[head_[cell]] = i;
+    head_[cell] = i;
+}
+
+template<int D>
+void NeighbourList<D>::removeFromCell(int i)
+{
+    if (prev_[i] >= 0) next_[prev_[i]] = next_[i];
+    else head_[cellOf_[i]] = next_[i];
+    if (next_[i] >= 0) prev_[next_[i]] = prev_[i];
 }
 
 template<int D>
 template<class Visit>
-void NeighbourList<D>::forEachCandidate(const Box<D>& box, const std::array<std::vector<double>, D>& p,
-                                        int i, Visit&& visit) const
+void NeighbourList<D>::forEachNear(int i, Visit&& visit) const
 {
-    // Cell coordinates of i, then the distinct neighbouring cells in each direction.
     std::array<int, D> k{};
     int c = cellOf_[i];
     for (int d = 0; d < D; ++d) { k[d] = c % nCells_[d]; c /= nCells_[d]; }
     std::array<std::array<int, 3>, D> nb{};
     std::array<int, D> nNb{};
     for (int d = 0; d < D; ++d)
-    {
-        nNb[d] = 0;
         for (int o = -1; o <= 1; ++o)
         {
             int kk = k[d] + o;
-            if (box.periodic[d]) kk = (kk + nCells_[d]) % nCells_[d];
+            if (box_.periodic[d]) kk = (kk + nCells_[d]) % nCells_[d];
             else if (kk < 0 || kk >= nCells_[d]) continue;
-            bool seen = false;
-            for (int q = 0; q < nNb[d]; ++q) seen = seen || nb[d][q] == kk;
-            if (!seen) nb[d][nNb[d]++] = kk;
+            if (std::find(nb[d].begin(), nb[d].begin() + nNb[d], kk) == nb[d].begin() + nNb[d])
+                nb[d][nNb[d]++] = kk;
         }
-    }
     std::array<int, D> idx{};
     while (true)
     {
         int cell = 0;
         for (int d = D - 1; d >= 0; --d) cell = cell*nCells_[d] + nb[d][idx[d]];
-        for (int q = cellStart_[cell]; q < cellStart_[cell + 1]; ++q)
-        {
-            const int j = cellParticles_[q];
-            if (j != i) visit(j);
-        }
+        for (int j = head_[cell]; j >= 0; j = next_[j]) if (j != i) visit(j);
         int d = 0;
         while (d < D && ++idx[d] == nNb[d]) { idx[d] = 0; ++d; }
         if (d == D) break;
     }
-    (void)p;
 }
 
 template<int D>
-void NeighbourList<D>::build(const Box<D>& box, const std::array<std::vector<double>, D>& p,
-                             const std::vector<double>& radius, double maxRadius, double skin)
+void NeighbourList<D>::findNeighbours(int i, const std::vector<double>& radius, std::vector<int>& out) const
+{
+    out.clear();
+    forEachNear(i, [&](int j)
+    {
+        double r2 = 0;
+        for (int d = 0; d < D; ++d)
+        {
+            const double dx = box_.minImage(d, c_[d][i] - c_[d][j]);
+            r2 += dx*dx;
+        }
+        const double cut = radius[i] + radius[j] + skin_;
+        if (r2 < cut*cut) out.push_back(j);
+    });
+}
+
+template<int D>
+void NeighbourList<D>::overflow(int i) const
+{
+    std::ostringstream os;
+    os << "neighbour list too small for the particles: particle " << i << " has more than "
+       << capacity_ << " neighbours within the skin. Raise neighbourList size or lower skin";
+    throw Error(os.str());
+}
+
+template<int D>
+void NeighbourList<D>::add(int i, int j)
+{
+    if (count_[i] == capacity_) overflow(i);
+    list_[static_cast<std::size_t>(i)*capacity_ + count_[i]++] = j;
+    ++total_;
+}
+
+template<int D>
+void NeighbourList<D>::remove(int i, int j)
+{
+    int* first = list_.data() + static_cast<std::size_t>(i)*capacity_;
+    int* last = first + count_[i] - 1;
+    int* it = std::find(first, last + 1, j);
+    if (it > last) return;
+    *it = *last;
+    --count_[i];
+    --total_;
+}
+
+template<int D>
+void NeighbourList<D>::buildAll(const std::array<std::vector<double>, D>& c, const std::vector<double>& radius)
 {
     const int n = static_cast<int>(radius.size());
-    binParticles(box, p, 2.0*maxRadius + skin);
-    auto scan = [&](int i, auto&& keep)
+    std::fill(head_.begin(), head_.end(), -1);
+    for (int i = n - 1; i >= 0; --i)
     {
-        forEachCandidate(box, p, i, [&](int j)
+        std::array<double, D> x{};
+        for (int d = 0; d < D; ++d) { x[d] = c[d][i] + box_.wrapShift(d, c[d][i]); c_[d][i] = x[d]; }
+        insertInCell(i, cellIndex(x));
+    }
+    int overflowed = -1;
+    #pragma omp parallel
+    {
+        std::vector<int> found;
+        #pragma omp for schedule(static)
+        for (int i = 0; i < n; ++i)
         {
-            double r2 = 0;
-            for (int d = 0; d < D; ++d)
-            {
-                const double dx = box.minImage(d, p[d][i] - p[d][j]);
-                r2 += dx*dx;
-            }
-            const double cut = radius[i] + radius[j] + skin;
-            if (r2 < cut*cut) keep(j);
-        });
-    };
-    start_.assign(n + 1, 0);
-    #pragma omp parallel for schedule(static)
-    for (int i = 0; i < n; ++i)
-    {
-        int count = 0;
-        scan(i, [&](int) { ++count; });
-        start_[i + 1] = count;
+            findNeighbours(i, radius, found);
+            if (static_cast<int>(found.size()) > capacity_) { overflowed = i; continue; }
+            std::sort(found.begin(), found.end());
+            std::copy(found.begin(), found.end(), list_.begin() + static_cast<std::size_t>(i)*capacity_);
+            count_[i] = static_cast<int>(found.size());
+        }
     }
-    std::partial_sum(start_.begin(), start_.end(), start_.begin());
-    list_.resize(start_[n]);
-    #pragma omp parallel for schedule(static)
-    for (int i = 0; i < n; ++i)
-    {
-        int q = start_[i];
-        scan(i, [&](int j) { list_[q++] = j; });
-        std::sort(list_.begin() + start_[i], list_.begin() + q);
-    }
+    if (overflowed >= 0) overflow(overflowed);
+    total_ = 0;
+    for (int i = 0; i < n; ++i) total_ += count_[i];
+}
+
+template<int D>
+void NeighbourList<D>::relocate(int i, const std::array<double, D>& x, const std::vector<double>& radius)
+{
+    for (const int* k = begin(i); k != end(i); ++k) remove(*k, i);
+    total_ -= count_[i];
+    count_[i] = 0;
+    std::array<double, D> w{};
+    for (int d = 0; d < D; ++d) { w[d] = x[d] + box_.wrapShift(d, x[d]); c_[d][i] = w[d]; }
+    const int cell = cellIndex(w);
+    if (cell != cellOf_[i]) { removeFromCell(i); insertInCell(i, cell); }
+    static thread_local std::vector<int> found;
+    findNeighbours(i, radius, found);
+    for (int j : found) { add(i, j); add(j, i); }
 }
 
 template class NeighbourList<2>;

@@ -17,7 +17,7 @@ struct EngineStats
     std::int64_t wallCollisions = 0;
     std::int64_t staleEvents = 0;        // events found invalid when popped
     std::int64_t listBuilds = 0;
-    std::int64_t forcedListBuilds = 0;   // triggered by a particle leaving its skin
+    std::int64_t forcedListBuilds = 0;   // one particle's list remade on leaving its skin
     std::int64_t steps = 0;
     std::int64_t maxCollisionsInStep = 0;
     std::int64_t pairPredictions = 0;

@@ -35,14 +35,16 @@ struct DomainSettings
 
 //- Verlet neighbour lists (section 2.3). A pair is listed when the gap between
 //  surfaces is below `skin`. Lists are rebuilt every `updateInterval` and, when
-//  `rebuildOnSkinExit`, as soon as a particle has moved skin/2 since the last
-//  build, which makes missed collisions impossible. Without it a list that was
-//  too small is detected at the next rebuild and the run stops.
+//  `rebuildOnSkinExit`, a particle's own list is remade as soon as it has moved
+//  skin/2 since its list was made, which makes missed collisions impossible.
+//  Without it a list that was too small is detected at the next rebuild and the
+//  run stops.
 struct NeighbourListSettings
 {
     double skin = 0.5e-3;
     double updateInterval = std::numeric_limits<double>::infinity();
     bool rebuildOnSkinExit = true;
+    int capacity = 0;                   // neighbours per particle; 0: close-packing estimate
 };
 
 struct Settings

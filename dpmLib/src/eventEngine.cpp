@@ -62,7 +62,17 @@ private:
     Box<D> box_;
     NeighbourList<D> nlist_;
     EventQueue queue_;
-    std::array<std::vector<double>, D> rBuild_;   // positions at the last list build
+    //- Hot per-particle state, one cache line for disks: position at time t, velocity,
+    //  radius and the list centre. Loaded from the store before a step, written back after.
+    struct alignas(64) Hot
+    {
+        double r[D], v[D], t, R, rb[D];
+        double at(int d, double T) const { return r[d] + v[d]*(T - t); }
+    };
+    void load();
+    void store();
+    std::vector<Hot> h_;
+    std::array<std::vector<double>, D> centres_;   // scratch for global list builds
     std::vector<double> evTime_;
     std::vector<int> evPartner_;
     std::vector<unsigned> evPartnerCount_, count_;
@@ -84,7 +94,9 @@ HardSphereEngine<D, Rough>::HardSphereEngine(ParticleStore<D>& p, const Settings
     const int capacity = s.neighbourList.capacity > 0 ? s.neighbourList.capacity
         : defaultNeighbourCapacity(D, minRadius, maxRadius_, s.neighbourList.skin);
     nlist_.init(box_, n, capacity, maxRadius_, s.neighbourList.skin);
-    for (int d = 0; d < D; ++d) rBuild_[d].assign(n, 0.0);
+    h_.resize(n);
+    for (int d = 0; d < D; ++d) centres_[d].assign(n, 0.0);
+    load();
     evTime_.assign(n, never);
     evPartner_.assign(n, noEvent);
     evPartnerCount_.assign(n, 0);
@@ -92,17 +104,40 @@ HardSphereEngine<D, Rough>::HardSphereEngine(ParticleStore<D>& p, const Settings
 }
 
 template<int D, bool Rough>
+void HardSphereEngine<D, Rough>::load()
+{
+    for (std::size_t i = 0; i < h_.size(); ++i)
+    {
+        Hot& h = h_[i];
+        for (int d = 0; d < D; ++d) { h.r[d] = p_.r[d][i]; h.v[d] = p_.v[d][i]; }
+        h.t = p_.t[i];
+        h.R = p_.radius[i];
+    }
+}
+
+template<int D, bool Rough>
+void HardSphereEngine<D, Rough>::store()
+{
+    for (std::size_t i = 0; i < h_.size(); ++i)
+    {
+        const Hot& h = h_[i];
+        for (int d = 0; d < D; ++d) { p_.r[d][i] = h.r[d]; p_.v[d][i] = h.v[d]; }
+        p_.t[i] = h.t;
+    }
+}
+
+template<int D, bool Rough>
 void HardSphereEngine<D, Rough>::advance(int i, double T)
 {
-    const double dt = T - p_.t[i];
+    const double dt = T - h_[i].t;
     for (int d = 0; d < D; ++d)
     {
-        double x = p_.r[d][i] + p_.v[d][i]*dt;
+        double x = h_[i].r[d] + h_[i].v[d]*dt;
         const double shift = box_.wrapShift(d, x);
-        p_.r[d][i] = x + shift;
-        rBuild_[d][i] += shift;
+        h_[i].r[d] = x + shift;
+        h_[i].rb[d] += shift;
     }
-    p_.t[i] = T;
+    h_[i].t = T;
 }
 
 // Pure function of the two particles' stored states (reference time max(t_i, t_j)),
@@ -110,17 +145,17 @@ void HardSphereEngine<D, Rough>::advance(int i, double T)
 template<int D, bool Rough>
 double HardSphereEngine<D, Rough>::pairTime(int i, int j, double horizon, bool& overlapped) const
 {
-    const double ti = p_.t[i], tj = p_.t[j];
+    const double ti = h_[i].t, tj = h_[j].t;
     const double tref = ti > tj ? ti : tj;
     double rr = 0, rv = 0, vv = 0;
     for (int d = 0; d < D; ++d)
     {
-        const double vi = p_.v[d][i], vj = p_.v[d][j];
-        const double dx = box_.minImage(d, (p_.r[d][i] + vi*(tref - ti)) - (p_.r[d][j] + vj*(tref - tj)));
+        const double vi = h_[i].v[d], vj = h_[j].v[d];
+        const double dx = box_.minImage(d, (h_[i].r[d] + vi*(tref - ti)) - (h_[j].r[d] + vj*(tref - tj)));
         const double dv = vi - vj;
         rr += dx*dx; rv += dx*dv; vv += dv*dv;
     }
-    const double sigma = p_.radius[i] + p_.radius[j];
+    const double sigma = h_[i].R + h_[j].R;
     bool over = false;
     const double dt = pairCollisionTime(rr, rv, vv, sigma*sigma, horizon - tref, over);
     if (over) overlapped = true;
@@ -131,13 +166,13 @@ template<int D, bool Rough>
 Candidate HardSphereEngine<D, Rough>::ownEvent(int i, double horizon) const
 {
     Candidate best;
-    const double ti = p_.t[i], R = p_.radius[i];
+    const double ti = h_[i].t, R = h_[i].R;
     for (int w = 0; w < Box<D>::nWallsMax; ++w)
     {
         if (!box_.hasWall(w)) continue;
         const int d = w/2;
-        const double dt = wallCollisionTime(box_.wallDistance(w, p_.r[d][i]) - R,
-                                            Box<D>::wallApproach(w, p_.v[d][i]));
+        const double dt = wallCollisionTime(box_.wallDistance(w, h_[i].r[d]) - R,
+                                            Box<D>::wallApproach(w, h_[i].v[d]));
         if (ti + dt < best.time) best = {ti + dt, wallCode(w)};
     }
     if (s_.neighbourList.rebuildOnSkinExit)
@@ -145,7 +180,7 @@ Candidate HardSphereEngine<D, Rough>::ownEvent(int i, double horizon) const
         double dd = 0, dv = 0, vv = 0;
         for (int d = 0; d < D; ++d)
         {
-            const double x = p_.r[d][i] - rBuild_[d][i], v = p_.v[d][i];
+            const double x = h_[i].r[d] - h_[i].rb[d], v = h_[i].v[d];
             dd += x*x; dv += x*v; vv += v*v;
         }
         const double dt = exitTime(dd, dv, vv, halfSkin2_);
@@ -197,7 +232,7 @@ void HardSphereEngine<D, Rough>::predictAll(double horizon)
         {
             bool over = false;
             pairTime(i, *k, never, over);
-            if (over) overlapError(i, *k, std::max(p_.t[i], p_.t[*k]));
+            if (over) overlapError(i, *k, std::max(h_[i].t, h_[*k].t));
         }
     }
     for (int i = 0; i < n; ++i) evPartnerCount_[i] = evPartner_[i] >= 0 ? count_[evPartner_[i]] : 0;
@@ -237,7 +272,7 @@ void HardSphereEngine<D, Rough>::checkListDisplacement(double T) const
         double dd = 0;
         for (int d = 0; d < D; ++d)
         {
-            const double x = p_.positionAt(d, i, T) - rBuild_[d][i];
+            const double x = h_[i].at(d, T) - h_[i].rb[d];
             dd += x*x;
         }
         if (dd > limit2)
@@ -257,9 +292,9 @@ void HardSphereEngine<D, Rough>::rebuildLists(double T)
 {
     const auto t0 = std::chrono::steady_clock::now();
     if (!buildRequested_ && !s_.neighbourList.rebuildOnSkinExit) checkListDisplacement(T);
-    for (int d = 0; d < D; ++d)
-        for (std::size_t i = 0; i < p_.size(); ++i) rBuild_[d][i] = p_.positionAt(d, i, T);
-    nlist_.buildAll(rBuild_, p_.radius);
+    for (std::size_t i = 0; i < h_.size(); ++i)
+        for (int d = 0; d < D; ++d) { h_[i].rb[d] = h_[i].at(d, T); centres_[d][i] = h_[i].rb[d]; }
+    nlist_.buildAll(centres_, p_.radius);
     buildRequested_ = false;
     ++stats_.listBuilds;
     stats_.listSeconds += secondsSince(t0);
@@ -269,20 +304,20 @@ template<int D, bool Rough>
 void HardSphereEngine<D, Rough>::collidePair(int i, int j)
 {
     Vec<D> n;
-    for (int d = 0; d < D; ++d) n[d] = box_.minImage(d, p_.r[d][i] - p_.r[d][j]);
+    for (int d = 0; d < D; ++d) n[d] = box_.minImage(d, h_[i].r[d] - h_[j].r[d]);
     n.normalize();
     Body<D> a, b;
     auto load = [&](Body<D>& body, int k)
     {
-        for (int d = 0; d < D; ++d) body.v[d] = p_.v[d][k];
+        for (int d = 0; d < D; ++d) body.v[d] = h_[k].v[d];
         if constexpr (Rough) for (int c = 0; c < rotationComponents<D>; ++c) body.omega[c] = p_.omega[c][k];
         body.invMass = p_.invMass[k];
         body.invInertia = 1.0/p_.inertia[k];
-        body.radius = p_.radius[k];
+        body.radius = h_[k].R;
     };
     auto store = [&](const Body<D>& body, int k)
     {
-        for (int d = 0; d < D; ++d) p_.v[d][k] = body.v[d];
+        for (int d = 0; d < D; ++d) h_[k].v[d] = body.v[d];
         if constexpr (Rough) for (int c = 0; c < rotationComponents<D>; ++c) p_.omega[c][k] = body.omega[c];
     };
     load(a, i);
@@ -301,13 +336,13 @@ void HardSphereEngine<D, Rough>::collideWall(int i, int w)
     Vec<D> n = Vec<D>::Zero();
     n[w/2] = Box<D>::wallNormalSign(w);
     Body<D> a, wall;
-    for (int d = 0; d < D; ++d) a.v[d] = p_.v[d][i];
+    for (int d = 0; d < D; ++d) a.v[d] = h_[i].v[d];
     if constexpr (Rough) for (int c = 0; c < rotationComponents<D>; ++c) a.omega[c] = p_.omega[c][i];
     a.invMass = p_.invMass[i];
     a.invInertia = 1.0/p_.inertia[i];
-    a.radius = p_.radius[i];
+    a.radius = h_[i].R;
     const auto out = collide<D, Rough>(a, wall, n, s_.particleWall, s_.minco);
-    for (int d = 0; d < D; ++d) p_.v[d][i] = a.v[d];
+    for (int d = 0; d < D; ++d) h_[i].v[d] = a.v[d];
     if constexpr (Rough) for (int c = 0; c < rotationComponents<D>; ++c) p_.omega[c][i] = a.omega[c];
     stats_.dissipation.wallNormal += out.dissipatedNormal;
     stats_.dissipation.wallTangential += out.dissipatedTangential;
@@ -346,7 +381,7 @@ void HardSphereEngine<D, Rough>::processTop(double horizon)
         // i left its skin sphere: remake its list around where it is now
         ++stats_.forcedListBuilds;
         std::array<double, D> x{};
-        for (int d = 0; d < D; ++d) { x[d] = p_.positionAt(d, i, T); rBuild_[d][i] = x[d]; }
+        for (int d = 0; d < D; ++d) { x[d] = h_[i].at(d, T); h_[i].rb[d] = x[d]; }
         nlist_.relocate(i, x, p_.radius);
         predictAndImprove(i, horizon);
         return;
@@ -372,6 +407,7 @@ void HardSphereEngine<D, Rough>::processTop(double horizon)
 template<int D, bool Rough>
 void HardSphereEngine<D, Rough>::advanceTo(double tEnd)
 {
+    load();                 // velocities may have been changed by external forces
     collisionsThisStep_ = 0;
     while (true)
     {
@@ -389,6 +425,7 @@ void HardSphereEngine<D, Rough>::advanceTo(double tEnd)
         if (horizon >= tEnd) break;
     }
     for (int i = 0; i < static_cast<int>(p_.size()); ++i) advance(i, tEnd);
+    store();
     if (!s_.neighbourList.rebuildOnSkinExit) checkListDisplacement(tEnd);
     stats_.maxCollisionsInStep = std::max(stats_.maxCollisionsInStep, collisionsThisStep_);
     ++stats_.steps;
@@ -402,7 +439,7 @@ void HardSphereEngine<D, Rough>::checkNoOverlap() const
         {
             bool over = false;
             pairTime(i, *k, never, over);
-            if (over) overlapError(i, *k, std::max(p_.t[i], p_.t[*k]));
+            if (over) overlapError(i, *k, std::max(h_[i].t, h_[*k].t));
         }
 }
 
@@ -412,10 +449,10 @@ void HardSphereEngine<D, Rough>::overlapError(int i, int j, double T) const
     double rr = 0;
     for (int d = 0; d < D; ++d)
     {
-        const double dx = box_.minImage(d, p_.positionAt(d, i, T) - p_.positionAt(d, j, T));
+        const double dx = box_.minImage(d, h_[i].at(d, T) - h_[j].at(d, T));
         rr += dx*dx;
     }
-    const double sigma = p_.radius[i] + p_.radius[j];
+    const double sigma = h_[i].R + h_[j].R;
     std::ostringstream os;
     os << "particles " << p_.id[i] << " and " << p_.id[j] << " overlap at t = " << T
        << " s (centre distance " << std::sqrt(rr) << " m, contact distance " << sigma

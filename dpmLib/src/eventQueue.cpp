@@ -18,14 +18,23 @@ void EventQueue::assign(const std::vector<double>& times)
 void EventQueue::update(int i, double time)
 {
     int k = leaves_ + i;
+    const double old = node_[k].time;
     node_[k].time = time;
-    for (k /= 2; k >= 1; k /= 2)
+    if (time <= old)
     {
-        const Node& a = node_[2*k];
-        const Node& b = node_[2*k + 1];
-        const Node& best = earlier(a, b) ? a : b;
-        if (node_[k].index == best.index && node_[k].time == best.time) break;
-        node_[k] = best;
+        // Earlier: i climbs while it beats the recorded winner (one load per level).
+        for (k /= 2; k >= 1; k /= 2)
+        {
+            Node& n = node_[k];
+            if (n.index != i && !earlier(Node{time, i}, n)) break;
+            n = Node{time, i};
+        }
+    }
+    else
+    {
+        // Later: replay the matches i had won; elsewhere nothing changes.
+        for (k /= 2; k >= 1 && node_[k].index == i; k /= 2)
+            node_[k] = earlier(node_[2*k], node_[2*k + 1]) ? node_[2*k] : node_[2*k + 1];
     }
 }
 

@@ -7,6 +7,7 @@ set(DPM_UNIT_TESTS
     dynamicsTest
     eventQueueTest
     engineTest
+    kineticTheoryTest
 )
 foreach(name ${DPM_UNIT_TESTS})
     add_executable(${name} unit/${name}.cpp)

@@ -45,6 +45,8 @@ public:
 private:
     // free flight
     void advance(int i, double T);
+    struct Hot;
+    double pairTimeOf(const Hot& a, const Hot& b, double horizon, bool& overlapped) const;
     double pairTime(int i, int j, double horizon, bool& overlapped) const;
     Candidate ownEvent(int i, double horizon) const;
     Candidate bestEvent(int i, double horizon, bool& overlapped) const;
@@ -143,23 +145,28 @@ void HardSphereEngine<D, Rough>::advance(int i, double T)
 // Pure function of the two particles' stored states (reference time max(t_i, t_j)),
 // so the result does not depend on when, or from which side, it is computed.
 template<int D, bool Rough>
-double HardSphereEngine<D, Rough>::pairTime(int i, int j, double horizon, bool& overlapped) const
+[[gnu::always_inline]] inline double HardSphereEngine<D, Rough>::pairTimeOf(const Hot& a, const Hot& b,
+                                                  double horizon, bool& overlapped) const
 {
-    const double ti = h_[i].t, tj = h_[j].t;
-    const double tref = ti > tj ? ti : tj;
+    const double tref = a.t > b.t ? a.t : b.t;
     double rr = 0, rv = 0, vv = 0;
     for (int d = 0; d < D; ++d)
     {
-        const double vi = h_[i].v[d], vj = h_[j].v[d];
-        const double dx = box_.minImage(d, (h_[i].r[d] + vi*(tref - ti)) - (h_[j].r[d] + vj*(tref - tj)));
-        const double dv = vi - vj;
+        const double dx = box_.minImage(d, (a.r[d] + a.v[d]*(tref - a.t)) - (b.r[d] + b.v[d]*(tref - b.t)));
+        const double dv = a.v[d] - b.v[d];
         rr += dx*dx; rv += dx*dv; vv += dv*dv;
     }
-    const double sigma = h_[i].R + h_[j].R;
+    const double sigma = a.R + b.R;
     bool over = false;
     const double dt = pairCollisionTime(rr, rv, vv, sigma*sigma, horizon - tref, over);
     if (over) overlapped = true;
     return tref + dt;
+}
+
+template<int D, bool Rough>
+double HardSphereEngine<D, Rough>::pairTime(int i, int j, double horizon, bool& overlapped) const
+{
+    return pairTimeOf(h_[i], h_[j], horizon, overlapped);
 }
 
 template<int D, bool Rough>
@@ -183,8 +190,13 @@ Candidate HardSphereEngine<D, Rough>::ownEvent(int i, double horizon) const
             const double x = h_[i].r[d] - h_[i].rb[d], v = h_[i].v[d];
             dd += x*x; dv += x*v; vv += v*v;
         }
-        const double dt = exitTime(dd, dv, vv, halfSkin2_);
-        if (ti + dt < best.time) best = {ti + dt, skinEvent};
+        // |d + v h| <= |d| + |v| h, and (|d| + |v| h)^2 <= 2 (dd + vv h^2): no sqrt needed
+        const double h = horizon - ti;
+        if (2.0*(dd + vv*h*h) >= halfSkin2_)
+        {
+            const double dt = exitTime(dd, dv, vv, halfSkin2_);
+            if (ti + dt < best.time) best = {ti + dt, skinEvent};
+        }
     }
     if (best.time > horizon) best = Candidate{};
     return best;
@@ -194,9 +206,10 @@ template<int D, bool Rough>
 Candidate HardSphereEngine<D, Rough>::bestEvent(int i, double horizon, bool& overlapped) const
 {
     Candidate best = ownEvent(i, horizon);
+    const Hot& a = h_[i];
     for (const int* k = nlist_.begin(i); k != nlist_.end(i); ++k)
     {
-        const double tc = pairTime(i, *k, horizon, overlapped);
+        const double tc = pairTimeOf(a, h_[*k], horizon, overlapped);
         if (tc < best.time) best = {tc, *k};
     }
     return best;

@@ -13,4 +13,6 @@ add_library(dpm STATIC
 )
 target_include_directories(dpm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(dpm PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
-target_compile_options(dpm PRIVATE -Wall -Wextra)
+# No fused multiply-add contraction: the same pair prediction must round the same way
+# wherever the compiler inlines it (trajectories must not depend on list sizes).
+target_compile_options(dpm PRIVATE -Wall -Wextra -ffp-contract=off)

@@ -90,7 +90,7 @@ void checkEnskogFrequency(long N, double phi, double skin, double equilibrate, d
     EXPECT_EQ(sim.stats().dissipation.total(), 0.0);
     EXPECT_EQ(sim.stats().wallCollisions, 0);
     const double seconds = secondsSince(t0);
-    RecordProperty("omegaRatio", std::to_string(ratio));
+    ::testing::Test::RecordProperty("omegaRatio", std::to_string(ratio));
     std::printf("Enskog D = %d, N = %ld, phi = %.2f: omega measured/theory = %.4f (%ld collisions,"
                 " statistical error ~%.4f), |dE|/E = %.1e, %.2f s\n", D, N, phi, ratio,
                 static_cast<long>(collisions), 1.0/std::sqrt(static_cast<double>(collisions)),
@@ -136,7 +136,7 @@ void checkHaff(long N, double phi, double e, double Tend, double tol)
     EXPECT_LT(worstBudget, 1e-9);
     EXPECT_EQ(sim.stats().dissipation.particleTangential, 0.0);
     const double seconds = secondsSince(t0);
-    RecordProperty("maxHaffDeviation", std::to_string(worst));
+    ::testing::Test::RecordProperty("maxHaffDeviation", std::to_string(worst));
     std::printf("Haff N = %ld, phi = %.2f, e = %.2f: T/T_Haff - 1 at most %+.4f (at t = %.2f tau),"
                 " down to T = %.2f T0 at t = %.2f tau, %.1f collisions per particle, energy budget"
                 " %.1e, %.2f s\n", N, phi, e, worst, tWorst, T/T0, sim.time()/tau,

@@ -27,6 +27,7 @@ struct Case
     int dimension;
     long n;
     double phi, e, mu;
+    double skin;        // neighbour-list skin in diameters (tuned per density, see README)
 };
 
 Settings periodicBox(const Case& c, InitialFill& fill)
@@ -40,7 +41,7 @@ Settings periodicBox(const Case& c, InitialFill& fill)
     s.species[0] = {"p", R, 1000};
     s.particleParticle = {c.e, c.mu, 0.0};
     s.minco = 0;
-    s.neighbourList.skin = (c.phi > 0.6 ? 0.15 : 0.3)*d;
+    s.neighbourList.skin = c.skin*d;
     fill.nParticles = c.n;
     fill.granularTemperature = T;
     fill.seed = 3;
@@ -57,12 +58,22 @@ double collisionRate(const Case& c, double collisionsPerParticle)
     const double vT = 1.0, phiGap = c.phi > 0.6 ? 0.02 : 0.2;
     s.deltaT = phiGap*1e-3/vT;
     Simulation<D> sim(s, generateParticles<D>(s, fill, needsRotation(s)));
-    while (sim.stats().collisions() < 5*c.n) sim.step();         // equilibrate
-    if (c.e < 1.0)                                                 // keep an inelastic gas hot
-        for (int d = 0; d < D; ++d) for (auto& v : sim.particles().v[d]) v *= 1.0;
+    // An inelastic gas cools; rescaling velocities to T = 1 after each step keeps the
+    // collisions per step (and so the share of per-step work) the same as elastic.
+    auto stepAtConstantT = [&]()
+    {
+        sim.step();
+        if (c.e == 1.0) return;
+        auto& p = sim.particles();
+        double v2 = 0;
+        for (int d = 0; d < D; ++d) for (double v : p.v[d]) v2 += v*v;
+        const double scale = std::sqrt(D*p.size()/v2);
+        for (int d = 0; d < D; ++d) for (auto& v : p.v[d]) v *= scale;
+    };
+    while (sim.stats().collisions() < 5*c.n) stepAtConstantT();   // equilibrate
     const long c0 = sim.stats().collisions();
     const auto t0 = Clock::now();
-    while (sim.stats().collisions() - c0 < collisionsPerParticle*c.n) sim.step();
+    while (sim.stats().collisions() - c0 < collisionsPerParticle*c.n) stepAtConstantT();
     return (sim.stats().collisions() - c0)/seconds(t0);
 }
 
@@ -78,7 +89,7 @@ void repredictCost(int threads, double& withHorizon, double& noHorizon)
 #ifdef _OPENMP
     omp_set_num_threads(threads);
 #endif
-    Case c{"bed", 2, 16000, 0.55, 0.9, 0.0};
+    Case c{"bed", 2, 16000, 0.55, 0.9, 0.0, 0.3};
     InitialFill fill;
     Settings s = periodicBox(c, fill);
     s.deltaT = 1e-4;
@@ -113,10 +124,10 @@ int main(int argc, char** argv)
     omp_set_num_threads(1);
 #endif
     const std::vector<Case> cases = {
-        {"disks_phi0.5_elastic", 2, 16000, 0.5, 1.0, 0.0},
-        {"disks_phi0.7_elastic", 2, 16000, 0.7, 1.0, 0.0},
-        {"spheres3D_phi0.3_elastic", 3, 16000, 0.3, 1.0, 0.0},
-        {"disks_phi0.5_e0.9_mu0.2", 2, 16000, 0.5, 0.9, 0.2},
+        {"disks_phi0.5_elastic", 2, 16000, 0.5, 1.0, 0.0, 0.7},
+        {"disks_phi0.7_elastic", 2, 16000, 0.7, 1.0, 0.0, 0.4},
+        {"spheres3D_phi0.3_elastic", 3, 16000, 0.3, 1.0, 0.0, 0.5},
+        {"disks_phi0.5_e0.9_mu0.2", 2, 16000, 0.5, 0.9, 0.2, 0.7},
     };
     for (const auto& c : cases)
     {
@@ -129,7 +140,7 @@ int main(int argc, char** argv)
     for (long n : {2000L, 8000L, 32000L, 128000L})
     {
         if (quick && n > 32000) break;
-        Case c{"scaling", 2, n, 0.5, 1.0, 0.0};
+        Case c{"scaling", 2, n, 0.5, 1.0, 0.0, 0.7};
         std::vector<double> r;
         for (int k = 0; k < repeats; ++k) r.push_back(1e9/rateOf(c, perParticle));
         std::printf("nsPerCollision_disks_phi0.5_N%ld_median: %.4g\n", n, median(r));

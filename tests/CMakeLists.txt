@@ -7,6 +7,7 @@ set(DPM_UNIT_TESTS
     dynamicsTest
     eventQueueTest
     engineTest
+    initialParticlesTest
     kineticTheoryTest
 )
 foreach(name ${DPM_UNIT_TESTS})

@@ -173,7 +173,15 @@ ParticleStore<D> generateParticles(const Settings& s, const InitialFill& fill, b
     for (long k : chosen)
     {
         std::array<double, D> x = site<D>(L, k);
-        for (int d = 0; d < D; ++d) x[d] += rng.uniform(-amp[d], amp[d]);
+        for (int d = 0; d < D; ++d)
+        {
+            x[d] += rng.uniform(-amp[d], amp[d]);
+            if (periodicSpan[d])                       // the shift may cross a periodic edge
+            {
+                const double L = s.domain.hi[d] - s.domain.lo[d];
+                x[d] -= L*std::floor((x[d] - s.domain.lo[d])/L);
+            }
+        }
         p.add(x, std::array<double, D>{}, R, sp.density, fill.species);
     }
     assignVelocities(p, fill.granularTemperature, rng);

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
 
 using namespace dpm;
 using namespace dpmTest;
@@ -39,20 +40,11 @@ double enskogFrequency(const Settings& s, long N, double phi, double T)
     return (D == 2 ? 2.0*n*sigma : 4.0*n*sigma*sigma)*g*std::sqrt(M_PI*T);
 }
 
-//- Simulation of the periodic gas. The lattice fill can put a centre a little outside
-//  [lo, hi] in a periodic direction (dilute 2-D fills, where the random displacement
-//  exceeds the quarter cell next to the box edge), which the initial-particle check
-//  refuses; the periodic image inside the box is the same state, so wrap first.
+//- Simulation of the periodic gas from the seeded lattice fill.
 template<int D>
 Simulation<D> periodicSimulation(const Settings& s, const InitialFill& fill)
 {
-    ParticleStore<D> p = generateParticles<D>(s, fill, needsRotation(s));
-    for (int d = 0; d < D; ++d)
-    {
-        const double lo = s.domain.lo[d], L = s.domain.hi[d] - lo;
-        for (double& x : p.r[d]) x -= L*std::floor((x - lo)/L);
-    }
-    return Simulation<D>(s, std::move(p));
+    return Simulation<D>(s, generateParticles<D>(s, fill, needsRotation(s)));
 }
 
 double secondsSince(std::chrono::steady_clock::time_point t0)
@@ -163,11 +155,14 @@ TEST(KineticTheory, EnskogCollisionFrequencyOfSpheres)
 
 // Haff's law, T = T0/(1 + t/tau)^2, for a freely cooling gas of smooth disks down to
 // T0/4, with the Maxwellian fill at t = 0. Observed deviations are all positive (the gas
-// cools a little slower): the lattice start delays the first collisions, the velocity
-// distribution becomes non-Maxwellian, and in a box larger than the critical size the shear
-// modes of the homogeneous cooling state grow; the last two scale with (1 - e^2) and the
-// density, so e = 0.95 is tested dilute and a moderate density with e = 0.98. Over 8 seeds
-// the largest deviation down to T0/4 was 1.5 % and 1.7 %, hence 3 %.
+// cools a little slower than Haff with the Enskog frequency): the lattice start delays the
+// first collisions, the velocity distribution turns slightly non-Maxwellian, and, growing
+// with (1 - e^2), the density and T0/T, the shear modes of the homogeneous cooling state
+// (in a box above the critical size) keep their energy and colliding pairs become
+// correlated. With e = 0.9 at phi = 0.1-0.25 (N = 2000-4000) that gives +1-5 % by T0/4
+// and +3-10 % by T0/10, so e = 0.95 is tested dilute and e = 0.98 at a moderate density.
+// Over 8 seeds the largest deviation down to T0/4 was +1.5 % and +1.6 % (down to T0/10:
+// +2.3 % and +2.4 %, too close to 3 % to test), hence 3 % to T0/4.
 TEST(KineticTheory, HaffsLawDilute)
 {
     checkHaff(8000, 0.05, 0.95, 0.25, 0.03);

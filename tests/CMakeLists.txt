@@ -63,3 +63,6 @@ case_test(dpmRun.particleOutsideDomain settlingBed dpmRun fail --keep-summary
 case_test(dpmRun.tooManyParticles settlingBed dpmRun fail --keep-summary
     --edit "s/nParticles          200@SEMI@/nParticles 2000@SEMI@/" ${GAS}
     --log "do not fit")
+case_test(dpmRun.neighbourListCapacityTooSmall granularGas dpmRun fail --keep-summary
+    --edit "s/skin            0.3@SEMI@/skin 0.3@SEMI@ size 2@SEMI@/" ${GAS}
+    --log "neighbour list too small for the particles")

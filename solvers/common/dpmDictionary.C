@@ -100,7 +100,7 @@ void readSpecies(const dictionary& dict, dpm::Settings& s)
 
 void readNeighbourList(const dictionary& dict, dpm::Settings& s)
 {
-    dpmDictionary::checkKeywords(dict, {"skin", "updateInterval", "rebuildOnSkinExit"});
+    dpmDictionary::checkKeywords(dict, {"skin", "updateInterval", "rebuildOnSkinExit", "size"});
     double dMax = 0;
     for (const auto& sp : s.species) dMax = std::max(dMax, 2.0*sp.radius);
     const scalar skin = dict.getOrDefault<scalar>("skin", 0.5);
@@ -114,6 +114,13 @@ void readNeighbourList(const dictionary& dict, dpm::Settings& s)
     s.neighbourList.updateInterval =
         readInRange(dict, "updateInterval", VSMALL, GREAT, GREAT, false);
     s.neighbourList.rebuildOnSkinExit = dict.getOrDefault<Switch>("rebuildOnSkinExit", true);
+    s.neighbourList.capacity = dict.getOrDefault<label>("size", 0);     // 0: estimate
+    if (s.neighbourList.capacity < 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "size " << s.neighbourList.capacity << " in " << dict.name()
+            << " must be >= 1 (neighbours per particle), or 0 for the estimate" << exit(FatalIOError);
+    }
 }
 
 } // End anonymous namespace

@@ -20,6 +20,9 @@ find_package(OpenMP REQUIRED)
 
 add_subdirectory(dpmLib)
 
-enable_testing()
-add_subdirectory(tests)
-add_subdirectory(bench)
+option(DPM_BUILD_TESTS "Build the unit tests and benchmarks" ON)
+if(DPM_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+    add_subdirectory(bench)
+endif()

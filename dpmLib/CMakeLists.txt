@@ -1,15 +1,28 @@
 # dpmLib: plain C++17 hard-sphere particle library (no OpenFOAM inside).
 add_library(dpm STATIC
     src/collision.cpp
+    src/drag/beetstra.cpp
+    src/drag/diFelice.cpp
+    src/drag/dragCommon.cpp
+    src/drag/dragLaw.cpp
+    src/drag/ergunWenYu.cpp
+    src/drag/happel.cpp
+    src/drag/kochHill.cpp
+    src/drag/modifiedHappel.cpp
+    src/drag/wenYu.cpp
     src/eventEngine.cpp
     src/eventQueue.cpp
     src/externalForce.cpp
+    src/fluidization.cpp
+    src/fluidGrid.cpp
+    src/gridWeights.cpp
     src/initialParticles.cpp
     src/neighbourList.cpp
     src/particleRun.cpp
     src/particles.cpp
     src/simulation.cpp
     src/summary.cpp
+    src/voidFraction.cpp
 )
 target_include_directories(dpm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(dpm PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)

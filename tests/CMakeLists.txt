@@ -4,9 +4,12 @@ include(GoogleTest)
 
 set(DPM_UNIT_TESTS
     collisionTest
+    couplingKernelsTest
+    dragTest
     dynamicsTest
     eventQueueTest
     engineTest
+    fluidizationTest
     initialParticlesTest
     kineticTheoryTest
 )
@@ -66,3 +69,31 @@ case_test(dpmRun.tooManyParticles settlingBed dpmRun fail --keep-summary
 case_test(dpmRun.neighbourListCapacityTooSmall granularGas dpmRun fail --keep-summary
     --edit "s/skin            0.3@SEMI@/skin 0.3@SEMI@ size 2@SEMI@/" ${GAS}
     --log "neighbour list too small for the particles")
+
+# hardSphereFoam validation cases (tests/cases/<name>).
+set(HSF blockMesh+hardSphereFoam)
+# A single 100 um sphere released in still air reaches the Schiller-Naumann terminal
+# velocity (eq. 2.37) within 1%; the momentum exchange balances to round-off.
+case_test(hardSphereFoam.terminalVelocity tests/cases/terminalVelocity ${HSF} ok
+    --check "abs(s['meanSlipVelocityZ']/s['terminalVelocity'] - 1) < 0.01"
+    --check "s['maxMomentumExchangeRelativeError'] < 1e-12")
+# A frozen bed (periodic sideways) gives Ergun's pressure drop for its measured void
+# fraction within 2% (plus the gas's own weight), at 1 bar and at 21 bar.
+set(ERGUN "abs(s['pressureDropLast']/(0.02*(150*(1-s['meanVoidFraction'])**2/s['meanVoidFraction']**3*1.8e-5*0.5/0.949e-3**2 + 1.75*(1-s['meanVoidFraction'])/s['meanVoidFraction']**3*s['gasDensity']*0.25/0.949e-3) + s['gasDensity']*9.81*0.02*s['meanVoidFraction']) - 1) < 0.02")
+case_test(hardSphereFoam.fixedBedErgun1bar tests/cases/fixedBed ${HSF} ok --check "${ERGUN}")
+case_test(hardSphereFoam.fixedBedErgun21bar tests/cases/fixedBed ${HSF} ok
+    --edit "s/operatingPressure 1e5/operatingPressure 21e5/" constant/gasProperties
+    --check "s['gasDensity'] > 24" --check "${ERGUN}")
+# Bad input to the coupled solver.
+case_test(hardSphereFoam.unknownDragLaw tests/cases/fixedBed ${HSF} fail
+    --edit "s/dragModel ergunWenYu/dragModel stokesDrag/" constant/dpmProperties
+    --log "Unknown drag law stokesDrag" --log "wenYu")
+case_test(hardSphereFoam.nonUniformMesh tests/cases/fixedBed ${HSF} fail
+    --edit "s/simpleGrading (1 1 1)/simpleGrading (1 1 2)/" system/blockMeshDict
+    --log "uniform Cartesian")
+case_test(hardSphereFoam.gridTooFine tests/cases/fixedBed ${HSF} fail
+    --edit "s/(4 4 8)/(16 16 32)/" system/blockMeshDict
+    --log "too fine for the particles")
+case_test(hardSphereFoam.wrongDimension tests/cases/fixedBed ${HSF} fail
+    --edit "s/^dimension 3/dimension 2/" constant/dpmProperties
+    --log "a 2-D case needs a one-cell-thick")

@@ -189,6 +189,27 @@ ParticleStore<D> generateParticles(const Settings& s, const InitialFill& fill, b
 }
 
 template<int D>
+ParticleStore<D> listedParticles(const Settings& s, const InitialFill& fill, bool rotating)
+{
+    if (!fill.velocities.empty() && fill.velocities.size() != fill.positions.size())
+        throw Error("initialParticles: velocities must list one vector per position");
+    const Species& sp = s.species.at(fill.species);
+    ParticleStore<D> p;
+    p.enableRotation(rotating);
+    for (std::size_t i = 0; i < fill.positions.size(); ++i)
+    {
+        std::array<double, D> x{}, v{};
+        for (int d = 0; d < D; ++d)
+        {
+            x[d] = fill.positions[i][d];
+            v[d] = fill.velocities.empty() ? 0.0 : fill.velocities[i][d];
+        }
+        p.add(x, v, sp.radius, sp.density, fill.species);
+    }
+    return p;
+}
+
+template<int D>
 void validateParticles(const ParticleStore<D>& p, const Box<D>& box, const std::string& where)
 {
     double maxR = 0;
@@ -238,6 +259,8 @@ void validateParticles(const ParticleStore<D>& p, const Box<D>& box, const std::
 }
 
 template ParticleStore<2> generateParticles(const Settings&, const InitialFill&, bool);
+template ParticleStore<2> listedParticles(const Settings&, const InitialFill&, bool);
+template ParticleStore<3> listedParticles(const Settings&, const InitialFill&, bool);
 template ParticleStore<3> generateParticles(const Settings&, const InitialFill&, bool);
 template void validateParticles(const ParticleStore<2>&, const Box<2>&, const std::string&);
 template void validateParticles(const ParticleStore<3>&, const Box<3>&, const std::string&);

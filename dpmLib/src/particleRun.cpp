@@ -7,27 +7,6 @@ namespace dpm {
 namespace {
 
 template<int D>
-ParticleStore<D> listedParticles(const Settings& s, const InitialFill& fill, bool rotating)
-{
-    if (!fill.velocities.empty() && fill.velocities.size() != fill.positions.size())
-        throw Error("initialParticles: velocities must list one vector per position");
-    const Species& sp = s.species.at(fill.species);
-    ParticleStore<D> p;
-    p.enableRotation(rotating);
-    for (std::size_t i = 0; i < fill.positions.size(); ++i)
-    {
-        std::array<double, D> x{}, v{};
-        for (int d = 0; d < D; ++d)
-        {
-            x[d] = fill.positions[i][d];
-            v[d] = fill.velocities.empty() ? 0.0 : fill.velocities[i][d];
-        }
-        p.add(x, v, sp.radius, sp.density, fill.species);
-    }
-    return p;
-}
-
-template<int D>
 class RunOf final : public ParticleRun
 {
 public:

@@ -3,6 +3,7 @@
 #include "dpm/collision.hpp"
 #include "dpm/error.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -75,6 +76,22 @@ void Simulation<D>::step()
     ++steps_;
     time_ = startTime_ + static_cast<double>(steps_)*s_.deltaT;   // no drift from summing DT
     engine_->advanceTo(time_);
+}
+
+template<int D>
+void Simulation<D>::hold()
+{
+    ++steps_;
+    time_ = startTime_ + static_cast<double>(steps_)*s_.deltaT;
+    for (auto& t : p_.t) t = time_;
+    for (auto& v : p_.v) std::fill(v.begin(), v.end(), 0.0);
+}
+
+template<int D>
+ExternalForce<D>& Simulation<D>::addForce(std::unique_ptr<ExternalForce<D>> force)
+{
+    forces_.push_back(std::move(force));
+    return *forces_.back();
 }
 
 template<int D>

@@ -35,7 +35,7 @@ scalar readInRange(const dictionary& dict, const word& key, scalar lo, scalar hi
     return value;
 }
 
-dpm::CollisionCoefficients readCoefficients(const dictionary& dict)
+dpm::CollisionCoefficients readCollisionCoefficients(const dictionary& dict)
 {
     dpmDictionary::checkKeywords(dict, {"e", "mu", "beta0"});
     dpm::CollisionCoefficients c;
@@ -144,15 +144,17 @@ dpm::Settings Foam::dpmDictionary::readSettings
 (
     const dictionary& dict,
     const vector& g,
-    scalar deltaT
+    scalar deltaT,
+    const wordList& extraKeywords
 )
 {
-    checkKeywords
+    wordList allowed
     (
-        dict,
         {"dimension", "domain", "species", "collision", "neighbourList",
          "externalAcceleration", "initialParticles", "nThreads", "progressInterval"}
     );
+    allowed.append(extraKeywords);
+    checkKeywords(dict, allowed);
     dpm::Settings s;
     s.domain.dimension = dict.get<label>("dimension");
     if (s.domain.dimension != 2 && s.domain.dimension != 3)
@@ -161,12 +163,15 @@ dpm::Settings Foam::dpmDictionary::readSettings
             << "dimension " << s.domain.dimension << " in " << dict.name()
             << " must be 2 (disks in the x-y plane) or 3" << exit(FatalIOError);
     }
-    readDomain(dict.subDict("domain"), s);
+    if (dict.found("domain") || extraKeywords.empty())
+    {
+        readDomain(dict.subDict("domain"), s);
+    }
     readSpecies(dict.subDict("species"), s);
     const dictionary& coll = dict.subDict("collision");
     checkKeywords(coll, {"particleParticle", "particleWall", "minco", "maxCollisionsPerParticleStep"});
-    s.particleParticle = readCoefficients(coll.subDict("particleParticle"));
-    s.particleWall = readCoefficients(coll.subDict("particleWall"));
+    s.particleParticle = readCollisionCoefficients(coll.subDict("particleParticle"));
+    s.particleWall = readCollisionCoefficients(coll.subDict("particleWall"));
     s.minco = readInRange(coll, "minco", 0, GREAT, 1e-4, false);
     s.maxCollisionsPerParticleStep = readInRange(coll, "maxCollisionsPerParticleStep", 1, GREAT, 1e4, false);
     readNeighbourList(dict.subOrEmptyDict("neighbourList"), s);
@@ -175,6 +180,17 @@ dpm::Settings Foam::dpmDictionary::readSettings
     s.deltaT = deltaT;
     s.nThreads = dict.getOrDefault<label>("nThreads", 0);
     return s;
+}
+
+
+std::map<std::string, double> Foam::dpmDictionary::readCoefficients(const dictionary& dict)
+{
+    std::map<std::string, double> coeffs;
+    for (const entry& e : dict)
+    {
+        coeffs[e.keyword()] = dict.get<scalar>(e.keyword());
+    }
+    return coeffs;
 }
 
 

@@ -20,6 +20,9 @@ SourceFiles
 
 #include "dpm/settings.hpp"
 
+#include <map>
+#include <string>
+
 namespace Foam
 {
 namespace dpmDictionary
@@ -29,7 +32,18 @@ namespace dpmDictionary
 void checkKeywords(const dictionary& dict, const wordList& allowed);
 
 //- Particle settings from dpmProperties, gravity g and the time step deltaT.
-dpm::Settings readSettings(const dictionary& dpmProperties, const vector& g, scalar deltaT);
+//  `extraKeywords` are top-level entries the calling application reads itself.
+//  Without a domain entry the caller sets the domain (hardSphereFoam: the mesh).
+dpm::Settings readSettings
+(
+    const dictionary& dpmProperties,
+    const vector& g,
+    scalar deltaT,
+    const wordList& extraKeywords = wordList()
+);
+
+//- A dictionary of scalar coefficients (e.g. a drag law's <name>Coeffs) as a map.
+std::map<std::string, double> readCoefficients(const dictionary& dict);
 
 //- The initialParticles sub-dictionary.
 dpm::InitialFill readInitialFill(const dictionary& dpmProperties, const dpm::Settings& settings);

@@ -1,15 +1,16 @@
 #!/usr/bin/env bash
 # Case-level test driver: copies a tutorial to a scratch folder, applies edits, runs an
 # application and checks the exit status, the log and postProcessing/summary.json.
-# Usage: caseTest.sh <tutorial> <application> <expect: ok|fail> [--edit 'sed-expr' file]...
+# Usage: caseTest.sh <tutorial or case path> <app[+app...]> <expect: ok|fail> [--edit 'sed-expr' file]...
 #        (@SEMI@ in an edit stands for ';')
-#        [--log 'regex'] [--check 'python expression on summary dict s'] [--keep-summary]
+#        [--log 'regex'] [--check 'python expression on summary dict s, run in the case folder'] [--keep-summary]
 set -uo pipefail
 repo="$(cd "$(dirname "$0")/../.." && pwd)"
 tutorial="$1"; app="$2"; expect="$3"; shift 3
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
-cp -r "$repo/tutorials/$tutorial/." "$work/"
+if [ -d "$repo/tutorials/$tutorial" ]; then src="$repo/tutorials/$tutorial"; else src="$repo/$tutorial"; fi
+cp -r "$src/." "$work/"
 logs=(); checks=(); keep=0
 while [ $# -gt 0 ]; do
     case "$1" in
@@ -23,7 +24,11 @@ done
 # shellcheck disable=SC1091
 source "$repo/bin/openfoamEnv" || exit 1
 if [ $keep = 1 ]; then mkdir -p "$work/postProcessing"; echo '{"previous": true}' > "$work/postProcessing/summary.json"; fi
-(cd "$work" && "$app" > log 2>&1); rc=$?
+# several applications run in turn: blockMesh+hardSphereFoam
+rc=0
+for a in ${app//+/ }; do
+    (cd "$work" && "$a" >> log 2>&1) || { rc=$?; break; }
+done
 status=0
 if [ "$expect" = ok ] && [ $rc -ne 0 ]; then echo "FAIL: $app exited with $rc"; status=1; fi
 if [ "$expect" = fail ] && [ $rc -eq 0 ]; then echo "FAIL: $app succeeded on bad input"; status=1; fi
@@ -34,7 +39,7 @@ if [ $keep = 1 ] && ! grep -q '"previous": true' "$work/postProcessing/summary.j
     echo "FAIL: the earlier summary.json was overwritten or removed"; status=1
 fi
 for c in "${checks[@]+"${checks[@]}"}"; do
-    /usr/bin/python3 -c "import json,sys; s=json.load(open('$work/postProcessing/summary.json')); sys.exit(0 if ($c) else 1)" \
+    (cd "$work" && /usr/bin/python3 -c "import json,sys; s=json.load(open('postProcessing/summary.json')); sys.exit(0 if ($c) else 1)") \
         || { echo "FAIL: summary check: $c"; status=1; }
 done
 if [ $status -ne 0 ]; then echo "---- log:"; tail -30 "$work/log"; fi

@@ -36,4 +36,15 @@ private:
     std::array<double, D> a_{};
 };
 
+//- A per-particle acceleration set anew every step by a coupling (drag and the
+//  far-field pressure gradient of eq. 2.34).
+template<int D>
+class ParticleAcceleration final : public ExternalForce<D>
+{
+public:
+    std::string name() const override { return "gasForces"; }
+    double kick(ParticleStore<D>& p, double dt) const override;
+    std::array<std::vector<double>, D> a;
+};
+
 } // namespace dpm

@@ -16,6 +16,10 @@ namespace dpm {
 template<int D>
 ParticleStore<D> generateParticles(const Settings& s, const InitialFill& fill, bool rotating);
 
+//- Particles at the positions (and velocities) listed in fill.
+template<int D>
+ParticleStore<D> listedParticles(const Settings& s, const InitialFill& fill, bool rotating);
+
 //- Stop with a message naming the particle if any particle lies outside the
 //  domain, has a non-positive radius, or overlaps another one.
 template<int D>

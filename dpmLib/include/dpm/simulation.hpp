@@ -29,6 +29,8 @@ public:
     Simulation(const Settings& s, ParticleStore<D> particles, double startTime = 0.0);
 
     void step();
+    //- Advance the clock by DT keeping every particle where it is, at rest (a frozen bed).
+    void hold();
     double time() const { return time_; }
     const Settings& settings() const { return s_; }
     ParticleStore<D>& particles() { return p_; }
@@ -38,6 +40,8 @@ public:
     //- Work done by external forces so far.
     double externalWork() const { return externalWork_; }
     EnergySnapshot energies() const;
+    //- Add a force applied with the others at the start of every step; returns it.
+    ExternalForce<D>& addForce(std::unique_ptr<ExternalForce<D>> force);
 
 private:
     Settings s_;

@@ -1,0 +1,60 @@
+// Gas fields, gas properties and the particle phase (the coupling class).
+#include "readGravitationalAcceleration.H"
+
+Info<< "Reading field U (interstitial gas velocity)\n" << endl;
+volVectorField U
+(
+    IOobject("U", runTime.timeName(), mesh, IOobject::MUST_READ, IOobject::AUTO_WRITE),
+    mesh
+);
+
+Info<< "Reading field p (pressure relative to the operating pressure, Pa)\n" << endl;
+volScalarField p
+(
+    IOobject("p", runTime.timeName(), mesh, IOobject::MUST_READ, IOobject::AUTO_WRITE),
+    mesh
+);
+
+surfaceScalarField phi
+(
+    IOobject("phi", runTime.timeName(), mesh, IOobject::READ_IF_PRESENT, IOobject::AUTO_WRITE),
+    fvc::flux(U)
+);
+
+label pRefCell = 0;
+scalar pRefValue = 0.0;
+setRefCell(p, pimple.dict(), pRefCell, pRefValue);
+mesh.setFluxRequired(p.name());
+
+Info<< "Reading gas properties and particles\n" << endl;
+dpmCoupling particles(mesh, g);
+
+const dimensionedScalar rho("rho", dimDensity, particles.gasDensity());
+const dimensionedScalar nu("nu", dimViscosity, particles.gasViscosity()/particles.gasDensity());
+
+volScalarField alpha
+(
+    IOobject("alpha", runTime.timeName(), mesh, IOobject::NO_READ, IOobject::AUTO_WRITE),
+    mesh,
+    dimensionedScalar("one", dimless, 1.0),
+    zeroGradientFvPatchScalarField::typeName
+);
+particles.voidFraction(alpha);
+
+surfaceScalarField alphaf("alphaf", fvc::interpolate(alpha));
+surfaceScalarField alphaPhi("alphaPhi", alphaf*phi);
+
+// Drag per unit volume, sum over particles of Vp beta/(1 - eps) (eq. 2.34):
+// implicit coefficient K and explicit part K Up, both divided by rho below.
+volScalarField dragK
+(
+    IOobject("dragK", runTime.timeName(), mesh),
+    mesh,
+    dimensionedScalar(dimDensity/dimTime, Zero)
+);
+volVectorField dragKUp
+(
+    IOobject("dragKUp", runTime.timeName(), mesh),
+    mesh,
+    dimensionedVector(dimDensity*dimVelocity/dimTime, Zero)
+);

@@ -1,0 +1,564 @@
+// Coupling of the OpenFOAM gas to the dpmLib particle phase (see dpmCoupling.H).
+#include "dpmCoupling.H"
+#include "dpmDictionary.H"
+#include "IOdictionary.H"
+#include "OFstream.H"
+#include "OSspecific.H"
+#include "clockTime.H"
+#include "fvc.H"
+#include "cyclicPolyPatch.H"
+#include "Switch.H"
+
+#include <numeric>
+
+#include "dpm/drag/dragLaw.hpp"
+#include "dpm/error.hpp"
+#include "dpm/fluidGrid.hpp"
+#include "dpm/fluidization.hpp"
+#include "dpm/gridWeights.hpp"
+#include "dpm/particleRun.hpp"
+#include "dpm/simulation.hpp"
+#include "dpm/summary.hpp"
+#include "dpm/voidFraction.hpp"
+
+namespace Foam
+{
+
+//- Gas properties of constant/gasProperties (isothermal ideal gas, eq. 2.43).
+struct gasProperties
+{
+    scalar viscosity, molarMass, temperature, operatingPressure, density;
+};
+
+class dpmCoupling::phase
+{
+public:
+    gasProperties gas;
+    virtual ~phase() = default;
+    virtual void voidFraction(volScalarField& alpha) = 0;
+    virtual void dragCoefficients(const volVectorField&, const volScalarField&, volScalarField&, volVectorField&) = 0;
+    virtual void setInletVelocity(const volScalarField& alpha, volVectorField& U) const = 0;
+    virtual void evolve(const volVectorField& U, const volScalarField& p) = 0;
+    virtual void write() = 0;
+    virtual void writeSummary() const = 0;
+};
+
+namespace
+{
+
+[[noreturn]] void fatal(const std::string& what)
+{
+    FatalErrorInFunction << what << exit(FatalError);
+    std::abort();
+}
+
+gasProperties readGasProperties(const Time& runTime)
+{
+    IOdictionary dict
+    (
+        IOobject("gasProperties", runTime.constant(), runTime, IOobject::MUST_READ, IOobject::NO_WRITE)
+    );
+    dpmDictionary::checkKeywords
+    (
+        dict, {"viscosity", "molarMass", "temperature", "operatingPressure", "densityModel"}
+    );
+    const word model = dict.getOrDefault<word>("densityModel", "constant");
+    if (model != "constant")
+    {
+        FatalIOErrorInFunction(dict)
+            << "densityModel " << model << " in " << dict.name() << " is not available: only"
+            << " constant (rho = p0 M / (R T) at the operating pressure, eq. 2.43)" << exit(FatalIOError);
+    }
+    gasProperties g;
+    g.viscosity = dict.getOrDefault<scalar>("viscosity", 1.8e-5);
+    g.molarMass = dict.getOrDefault<scalar>("molarMass", 28.8e-3);
+    g.temperature = dict.getOrDefault<scalar>("temperature", 293);
+    g.operatingPressure = dict.getOrDefault<scalar>("operatingPressure", 1e5);
+    if (!(g.viscosity > 0 && g.molarMass > 0 && g.temperature > 0 && g.operatingPressure > 0))
+    {
+        FatalIOErrorInFunction(dict)
+            << "viscosity, molarMass, temperature and operatingPressure in " << dict.name()
+            << " must be > 0" << exit(FatalIOError);
+    }
+    g.density = dpm::idealGasDensity(g.operatingPressure, g.molarMass, g.temperature);
+    return g;
+}
+
+//- The uniform Cartesian grid of the mesh, checked cell by cell.
+template<int D>
+dpm::FluidGrid<D> meshGrid(const fvMesh& mesh)
+{
+    if (mesh.nSolutionD() != D || (D == 2 && mesh.solutionD()[vector::Z] != -1))
+    {
+        fatal
+        (
+            "dpmProperties says dimension " + std::to_string(D) + " but the mesh solves "
+          + std::to_string(mesh.nSolutionD()) + " directions: a 2-D case needs a one-cell-thick"
+            " mesh with empty front and back normal to z"
+        );
+    }
+    const boundBox& bb = mesh.bounds();
+    const cell& c0 = mesh.cells()[0];
+    const boundBox cb(c0.points(mesh.faces(), mesh.points()), false);
+    std::array<double, D> lo{}, hi{};
+    std::array<int, D> n{};
+    for (int d = 0; d < D; ++d)
+    {
+        lo[d] = bb.min()[d];
+        hi[d] = bb.max()[d];
+        n[d] = std::max(1L, std::lround((hi[d] - lo[d])/cb.span()[d]));
+    }
+    // a cyclic patch pair normal to a direction makes it periodic for gas and particles
+    std::array<bool, D> periodic{};
+    for (const polyPatch& pp : mesh.boundaryMesh())
+    {
+        if (!isA<cyclicPolyPatch>(pp) || pp.empty()) continue;
+        const vector nf = pp.faceAreas()[0]/mag(pp.faceAreas()[0]);
+        for (int d = 0; d < D; ++d) if (mag(nf[d]) > 0.999) periodic[d] = true;
+    }
+    const double depth = bb.span()[vector::Z];
+    dpm::FluidGrid<D> grid(lo, hi, n, periodic, depth);
+    try
+    {
+        grid.checkCellCentres(&mesh.C().primitiveField()[0][0], mesh.nCells(), 3);
+        const scalarField& V = mesh.V();
+        for (label i = 0; i < mesh.nCells(); ++i)
+        {
+            if (mag(V[i] - grid.cellVolume()) > 1e-6*grid.cellVolume())
+            {
+                throw dpm::Error("cell " + std::to_string(i) + " has another volume than cell 0");
+            }
+        }
+    }
+    catch (const dpm::Error& e)
+    {
+        fatal(std::string(e.what()) + " (hardSphereFoam needs a uniform Cartesian blockMesh mesh)");
+    }
+    return grid;
+}
+
+label patchIndex(const fvMesh& mesh, const dictionary& dict, const word& key)
+{
+    const word name = dict.get<word>(key);
+    const label id = mesh.boundaryMesh().findPatchID(name);
+    if (id < 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << key << ' ' << name << " in " << dict.name() << " is not a patch of the mesh; patches: "
+            << mesh.boundaryMesh().names() << exit(FatalIOError);
+    }
+    return id;
+}
+
+template<int D>
+class phaseOf final : public dpmCoupling::phase
+{
+public:
+    phaseOf(const fvMesh& mesh, const IOdictionary& props, const vector& g, const gasProperties& gp);
+
+    void voidFraction(volScalarField& alpha) override;
+    void dragCoefficients(const volVectorField& U, const volScalarField& alpha,
+                          volScalarField& K, volVectorField& KUp) override;
+    void setInletVelocity(const volScalarField& alpha, volVectorField& U) const override;
+    void evolve(const volVectorField& U, const volScalarField& p) override;
+    void write() override;
+    void writeSummary() const override;
+
+private:
+    void readCoupling(const dictionary& dict);
+    double bedPressureDrop(const volScalarField& p) const;
+    void writeVoidFractionProfile() const;
+
+    const fvMesh& mesh_;
+    dpm::Settings settings_;
+    dpm::FluidGrid<D> grid_;
+    std::unique_ptr<dpm::Simulation<D>> sim_;
+    dpm::ParticleAcceleration<D>* gasForce_ = nullptr;
+    std::unique_ptr<dpm::DragLaw> drag_;
+    dpm::VoidFractionField vf_;
+    dpm::GridWeights<D> weights_;
+    std::vector<double> Kp_, epsP_, work_;
+    dpm::GasParticleSystem system_;
+    double cellVolume_ = 1, uMf_ = 0, uTerminal_ = 0, superficial_ = 0, fixedInletEps_ = -1, maxVoidFractionForDrag_;
+    double minVoidFraction_, buoyantWeightPerArea_ = 0;
+    label inletPatch_ = -1, outletPatch_ = -1;
+    // statistics
+    double dpSum_ = 0, dpSum2_ = 0, dp_ = 0, maxExchangeError_ = 0;
+    long nDp_ = 0;
+    std::array<double, D> gasLoss_{}, particleGain_{}, meanSlip_{};
+    bool frozen_ = false;
+    dpm::RunStart start_;
+    clockTime clock_;
+    std::unique_ptr<OFstream> dpFile_, exchangeFile_;
+};
+
+template<int D>
+phaseOf<D>::phaseOf(const fvMesh& mesh, const IOdictionary& props, const vector& g, const gasProperties& gp)
+:
+    mesh_(mesh),
+    settings_(dpmDictionary::readSettings(props, g, mesh.time().deltaTValue(), {"coupling"})),
+    grid_(meshGrid<D>(mesh))
+{
+    gas = gp;
+    for (int d = 0; d < D; ++d)
+    {
+        settings_.domain.lo[d] = grid_.lo[d];
+        settings_.domain.hi[d] = grid_.hi[d];
+        settings_.domain.periodic[d] = grid_.periodic[d];
+    }
+    const dpm::InitialFill fill = dpmDictionary::readInitialFill(props, settings_);
+    readCoupling(props.subDict("coupling"));
+    try
+    {
+        auto particles = fill.type == dpm::InitialFill::Type::list
+            ? dpm::listedParticles<D>(settings_, fill, dpm::needsRotation(settings_)) : dpm::generateParticles<D>(settings_, fill, dpm::needsRotation(settings_));
+        sim_ = std::make_unique<dpm::Simulation<D>>(settings_, std::move(particles), mesh.time().value());
+    }
+    catch (const dpm::Error& e)
+    {
+        fatal(std::string(e.what()) + " (constant/dpmProperties)");
+    }
+    gasForce_ = static_cast<dpm::ParticleAcceleration<D>*>
+    (
+        &sim_->addForce(std::make_unique<dpm::ParticleAcceleration<D>>())
+    );
+    // 2-D: the gas sees the virtual depth of eq. 2.50; 3-D: the cell volume
+    const double dp = 2.0*settings_.species[fill.species].radius;
+    const double rhoP = settings_.species[fill.species].density;
+    cellVolume_ = D == 2 ? dpm::virtualCellVolume(grid_.h[0], grid_.h[1], dp) : grid_.cellVolume();
+    double weight = 0;
+    const auto& p = sim_->particles();
+    for (std::size_t i = 0; i < p.size(); ++i) weight += p.mass[i]*(1.0 - gas.density/rhoP)*mag(g);
+    const double width = grid_.hi[0] - grid_.lo[0];
+    const double bottomArea = D == 2 ? width*dpm::virtualDepth(dp) : width*(grid_.hi[1] - grid_.lo[1]);
+    buoyantWeightPerArea_ = weight/bottomArea;
+    start_ = dpm::RunStart{sim_->energies(), 0.0, sim_->time()};
+    Info<< "Particles: " << label(p.size()) << ", gas density " << gas.density << " kg/m3"
+        << ", u_mf (Ergun force balance) = " << uMf_ << " m/s, terminal velocity "
+        << uTerminal_ << " m/s"
+        << ", inlet superficial velocity " << superficial_ << " m/s" << nl
+        << "Buoyant weight per area: " << buoyantWeightPerArea_ << " Pa" << endl;
+    mkDir(mesh.time().globalPath()/"postProcessing");
+    dpFile_ = std::make_unique<OFstream>(mesh.time().globalPath()/"postProcessing"/"bedPressureDrop.dat");
+    *dpFile_ << "# time pressureDrop runningMean runningStd" << endl;
+    exchangeFile_ = std::make_unique<OFstream>(mesh.time().globalPath()/"postProcessing"/"momentumExchange.dat");
+    *exchangeFile_ << "# time gasLoss(x y[ z]) particleGain(x y[ z]) relativeDifference" << endl;
+}
+
+template<int D>
+void phaseOf<D>::readCoupling(const dictionary& dict)
+{
+    const word model = dict.get<word>("dragModel");
+    dpmDictionary::checkKeywords
+    (
+        dict, {"dragModel", model + "Coeffs", "inlet", "outlet", "minimumFluidizationVoidFraction",
+               "minVoidFraction", "maxVoidFractionForDrag", "frozenParticles"}
+    );
+    frozen_ = dict.getOrDefault<Switch>("frozenParticles", false);
+    try
+    {
+        drag_ = dpm::makeDragLaw(model, dpmDictionary::readCoefficients(dict.subOrEmptyDict(model + "Coeffs")));
+    }
+    catch (const dpm::Error& e)
+    {
+        FatalIOErrorInFunction(dict) << e.what() << " (dragModel in " << dict.name() << ")" << exit(FatalIOError);
+    }
+    minVoidFraction_ = dict.getOrDefault<scalar>("minVoidFraction", 0.1);
+    maxVoidFractionForDrag_ = dict.getOrDefault<scalar>("maxVoidFractionForDrag", 1.0 - 1e-9);
+    const double epsMf = dict.getOrDefault<scalar>("minimumFluidizationVoidFraction", 0.4);
+    const auto& sp = settings_.species[0];
+    system_.particleDiameter = 2*sp.radius;
+    system_.particleDensity = sp.density;
+    system_.gasDensity = gas.density;
+    system_.gasViscosity = gas.viscosity;
+    system_.gravity = mag(vector(settings_.gravity[0], settings_.gravity[1], settings_.gravity[2]));
+    try
+    {
+        uMf_ = dpm::minimumFluidizationVelocity(system_, epsMf);
+        uTerminal_ = dpm::terminalVelocity(system_);
+    }
+    catch (const dpm::Error& e)
+    {
+        FatalIOErrorInFunction(dict) << e.what() << exit(FatalIOError);
+    }
+    if (dict.found("outlet"))
+    {
+        const dictionary& out = dict.subDict("outlet");
+        dpmDictionary::checkKeywords(out, {"patch"});
+        outletPatch_ = patchIndex(mesh_, out, "patch");
+    }
+    if (!dict.found("inlet")) return;                 // a closed box
+    const dictionary& in = dict.subDict("inlet");
+    dpmDictionary::checkKeywords(in, {"patch", "superficialVelocity", "uMfMultiple", "fixedVoidFraction"});
+    inletPatch_ = patchIndex(mesh_, in, "patch");
+    if (in.found("superficialVelocity") == in.found("uMfMultiple"))
+    {
+        FatalIOErrorInFunction(in)
+            << "give either superficialVelocity (m/s) or uMfMultiple (times u_mf) in " << in.name()
+            << exit(FatalIOError);
+    }
+    superficial_ = in.found("uMfMultiple") ? in.get<scalar>("uMfMultiple")*uMf_ : in.get<scalar>("superficialVelocity");
+    fixedInletEps_ = in.getOrDefault<scalar>("fixedVoidFraction", -1);
+}
+
+template<int D>
+void phaseOf<D>::voidFraction(volScalarField& alpha)
+{
+    // particles are all at the current time between steps (no lazy offsets)
+    dpm::computeVoidFraction(grid_, sim_->particles().r, sim_->particles().radius, vf_);
+    scalarField& a = alpha.primitiveFieldRef();
+    forAll(a, c)
+    {
+        a[c] = vf_.eps[c];
+        if (a[c] < minVoidFraction_)
+        {
+            fatal
+            (
+                "void fraction " + std::to_string(a[c]) + " in cell " + std::to_string(c)
+              + " is below minVoidFraction " + std::to_string(minVoidFraction_)
+              + ": the grid is too fine for the particles (cells must hold several particles)"
+            );
+        }
+    }
+    if (fixedInletEps_ > 0 && inletPatch_ >= 0)
+    {
+        for (const label c : mesh_.boundary()[inletPatch_].faceCells()) a[c] = fixedInletEps_;
+    }
+    alpha.correctBoundaryConditions();
+}
+
+template<int D>
+void phaseOf<D>::dragCoefficients(const volVectorField& U, const volScalarField& alpha,
+                                  volScalarField& K, volVectorField& KUp)
+{
+    const auto& p = sim_->particles();
+    const std::size_t n = p.size();
+    weights_.build(grid_, p.r);
+    Kp_.assign(n, 0.0);
+    epsP_.resize(n);
+    weights_.interpolate(alpha.primitiveField().cdata(), epsP_);
+    scalarField& k = K.primitiveFieldRef();
+    vectorField& ku = KUp.primitiveFieldRef();
+    k = 0;
+    ku = Zero;
+    const double* u = &U.primitiveField()[0][0];
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const auto& st = weights_[i];
+        double slip2 = 0;
+        for (int d = 0; d < D; ++d)
+        {
+            const double s = st.interpolate(u, 3, d) - p.v[d][i];
+            slip2 += s*s;
+        }
+        const double eps = std::min(epsP_[i], maxVoidFractionForDrag_);
+        const double Vp = dpm::sphereVolume(p.radius[i]);
+        dpm::DragState state;
+        state.voidFraction = eps;
+        state.slip = std::sqrt(slip2);
+        state.diameter = 2*p.radius[i];
+        state.gasDensity = gas.density;
+        state.gasViscosity = gas.viscosity;
+        Kp_[i] = Vp*drag_->betaOverSolidsFraction(state);
+        st.spread(Kp_[i]/cellVolume_, k.data());
+        for (int d = 0; d < D; ++d) st.spread(Kp_[i]*p.v[d][i]/cellVolume_, &ku[0][0], 3, d);
+    }
+    K.correctBoundaryConditions();
+    KUp.correctBoundaryConditions();
+}
+
+template<int D>
+void phaseOf<D>::setInletVelocity(const volScalarField& alpha, volVectorField& U) const
+{
+    if (inletPatch_ < 0) return;
+    fvPatchVectorField& Ub = U.boundaryFieldRef()[inletPatch_];
+    const labelUList& cells = mesh_.boundary()[inletPatch_].faceCells();
+    const vectorField n(mesh_.boundary()[inletPatch_].nf());
+    forAll(Ub, f)
+    {
+        const scalar eps = fixedInletEps_ > 0 ? fixedInletEps_ : alpha[cells[f]];
+        Ub[f] = -n[f]*superficial_/eps;
+    }
+}
+
+template<int D>
+void phaseOf<D>::evolve(const volVectorField& U, const volScalarField& p)
+{
+    auto& part = sim_->particles();
+    const std::size_t n = part.size();
+    const volVectorField gradP(fvc::grad(p));
+    const double* u = &U.primitiveField()[0][0];
+    const double* gp = &gradP.primitiveField()[0][0];
+    for (int d = 0; d < D; ++d) gasForce_->a[d].assign(n, 0.0);
+    gasLoss_ = {};
+    particleGain_ = {};
+    // What the gas loses, sum over cells of V (K u - K Up), equals what the particles
+    // gain, sum of Kp (u_p - v_p), because each particle's weights sum to one.
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const auto& st = weights_[i];
+        const double Vp = dpm::sphereVolume(part.radius[i]);
+        for (int d = 0; d < D; ++d)
+        {
+            const double ui = st.interpolate(u, 3, d);
+            const double drag = Kp_[i]*(ui - part.v[d][i]);
+            particleGain_[d] += drag;
+            for (int k = 0; k < st.size; ++k) gasLoss_[d] += st.weight[k]*Kp_[i]*(u[3*st.cell[k] + d] - part.v[d][i]);
+            gasForce_->a[d][i] = (drag - Vp*st.interpolate(gp, 3, d))*part.invMass[i];
+        }
+    }
+    double mag2 = 0, diff2 = 0;
+    for (int d = 0; d < D; ++d)
+    {
+        mag2 += particleGain_[d]*particleGain_[d];
+        diff2 += (gasLoss_[d] - particleGain_[d])*(gasLoss_[d] - particleGain_[d]);
+    }
+    maxExchangeError_ = std::max(maxExchangeError_, mag2 > 0 ? std::sqrt(diff2/mag2) : 0.0);
+    for (int d = 0; d < D; ++d) meanSlip_[d] = n > 0 ? particleGain_[d]/std::max(1e-300, std::accumulate(Kp_.begin(), Kp_.end(), 0.0)) : 0.0;
+    const auto before = sim_->stats().collisions();
+    try
+    {
+        if (frozen_) sim_->hold(); else sim_->step();
+    }
+    catch (const dpm::Error& e)
+    {
+        fatal(e.what());
+    }
+    double vmax = 0;
+    for (std::size_t i = 0; i < n; ++i)
+        for (int d = 0; d < D; ++d) vmax = std::max(vmax, std::abs(part.v[d][i]));
+    const double hMin = *std::min_element(grid_.h.begin(), grid_.h.end());
+    if (vmax*settings_.deltaT > hMin)
+    {
+        WarningInFunction
+            << "particles move up to " << vmax*settings_.deltaT << " m in one step, more than a cell ("
+            << hMin << " m): reduce deltaT" << endl;
+    }
+    Info<< "Particles: " << label(sim_->stats().collisions() - before) << " collisions this step, "
+        << label(sim_->stats().collisions()) << " in all" << endl;
+    dp_ = bedPressureDrop(p);
+    dpSum_ += dp_;
+    dpSum2_ += dp_*dp_;
+    ++nDp_;
+}
+
+template<int D>
+double phaseOf<D>::bedPressureDrop(const volScalarField& p) const
+{
+    if (inletPatch_ < 0 || outletPatch_ < 0) return 0;
+    auto patchMean = [&](label patch)
+    {
+        const scalarField& A = mesh_.magSf().boundaryField()[patch];
+        return gSum(A*p.boundaryField()[patch])/gSum(A);
+    };
+    return patchMean(inletPatch_) - patchMean(outletPatch_);
+}
+
+template<int D>
+void phaseOf<D>::write()
+{
+    const double mean = dpSum_/std::max(nDp_, 1L);
+    const double var = std::max(dpSum2_/std::max(nDp_, 1L) - mean*mean, 0.0);
+    *dpFile_ << mesh_.time().value() << ' ' << dp_ << ' ' << mean << ' ' << std::sqrt(var) << endl;
+    *exchangeFile_ << mesh_.time().value();
+    for (int d = 0; d < D; ++d) *exchangeFile_ << ' ' << gasLoss_[d];
+    for (int d = 0; d < D; ++d) *exchangeFile_ << ' ' << particleGain_[d];
+    double m = 0, e = 0;
+    for (int d = 0; d < D; ++d) { m += sqr(particleGain_[d]); e += sqr(gasLoss_[d] - particleGain_[d]); }
+    *exchangeFile_ << ' ' << (m > 0 ? std::sqrt(e/m) : 0.0) << endl;
+}
+
+//- Layer means of the void fraction along the vertical (last) direction.
+template<int D>
+void phaseOf<D>::writeVoidFractionProfile() const
+{
+    OFstream os(mesh_.time().globalPath()/"postProcessing"/"voidFractionProfile.dat");
+    os << "# height voidFraction (layer mean over the cells)" << nl;
+    const int nz = grid_.n[D - 1], perLayer = grid_.nCells()/nz;
+    for (int k = 0; k < nz; ++k)
+    {
+        double sum = 0;
+        for (int c = k*perLayer; c < (k + 1)*perLayer; ++c) sum += vf_.eps[c];
+        os << grid_.centre(D - 1, k) << ' ' << sum/perLayer << nl;
+    }
+}
+
+template<int D>
+void phaseOf<D>::writeSummary() const
+{
+    const auto& st = sim_->stats();
+    const double wall = clock_.elapsedTime();
+    const double simulated = sim_->time() - start_.startTime;
+    const double mean = dpSum_/std::max(nDp_, 1L);
+    const double var = std::max(dpSum2_/std::max(nDp_, 1L) - mean*mean, 0.0);
+    dpm::Summary s;
+    s.add("nParticles", static_cast<long long>(sim_->particles().size()));
+    s.add("simulatedTime", simulated);
+    s.add("wallTime", wall);
+    s.add("wallSecondsPerSimulatedSecond", simulated > 0 ? wall/simulated : 0.0);
+    s.add("collisions", static_cast<long long>(st.collisions()));
+    s.add("particleParticleCollisions", static_cast<long long>(st.particleCollisions));
+    s.add("particleWallCollisions", static_cast<long long>(st.wallCollisions));
+    s.add("collisionsPerWallSecond", wall > 0 ? st.collisions()/wall : 0.0);
+    s.add("gasDensity", gas.density);
+    s.add("uMf", uMf_);
+    s.add("terminalVelocity", uTerminal_);
+    s.add("superficialVelocity", superficial_);
+    s.add("pressureDropMean", mean);
+    s.add("pressureDropStd", std::sqrt(var));
+    s.add("pressureDropLast", dp_);
+    s.add("buoyantWeightPerArea", buoyantWeightPerArea_);
+    s.add("pressureDropToWeightRatio", buoyantWeightPerArea_ > 0 ? mean/buoyantWeightPerArea_ : 0.0);
+    s.add("maxMomentumExchangeRelativeError", maxExchangeError_);
+    const auto& part = sim_->particles();
+    const char* axis[] = {"X", "Y", "Z"};
+    for (int d = 0; d < D; ++d)
+    {
+        double mv = 0, m = 0;
+        for (std::size_t i = 0; i < part.size(); ++i) { mv += part.mass[i]*part.v[d][i]; m += part.mass[i]; }
+        s.add(std::string("meanParticleVelocity") + axis[d], m > 0 ? mv/m : 0.0);
+        s.add(std::string("meanSlipVelocity") + axis[d], meanSlip_[d]);   // drag-weighted u - v
+    }
+    double epsSum = 0;
+    for (double e : vf_.eps) epsSum += e;
+    s.add("meanVoidFraction", vf_.eps.empty() ? 1.0 : epsSum/vf_.eps.size());
+    s.add("dissipatedEnergy", st.dissipation.total());
+    s.add("externalWork", sim_->externalWork());
+    s.write(mesh_.time().globalPath()/"postProcessing"/"summary.json");
+    writeVoidFractionProfile();
+}
+
+} // End anonymous namespace
+
+
+dpmCoupling::dpmCoupling(const fvMesh& mesh, const uniformDimensionedVectorField& g)
+{
+    const gasProperties gp = readGasProperties(mesh.time());
+    IOdictionary props
+    (
+        IOobject("dpmProperties", mesh.time().constant(), mesh, IOobject::MUST_READ, IOobject::NO_WRITE)
+    );
+    const label dimension = props.get<label>("dimension");
+    if (dimension == 2) phase_ = std::make_unique<phaseOf<2>>(mesh, props, g.value(), gp);
+    else if (dimension == 3) phase_ = std::make_unique<phaseOf<3>>(mesh, props, g.value(), gp);
+    else
+    {
+        FatalIOErrorInFunction(props) << "dimension must be 2 or 3" << exit(FatalIOError);
+    }
+}
+
+dpmCoupling::~dpmCoupling() = default;
+
+scalar dpmCoupling::gasDensity() const { return phase_->gas.density; }
+scalar dpmCoupling::gasViscosity() const { return phase_->gas.viscosity; }
+void dpmCoupling::voidFraction(volScalarField& alpha) { phase_->voidFraction(alpha); }
+void dpmCoupling::dragCoefficients(const volVectorField& U, const volScalarField& alpha,
+                                   volScalarField& K, volVectorField& KUp)
+{ phase_->dragCoefficients(U, alpha, K, KUp); }
+void dpmCoupling::setInletVelocity(const volScalarField& alpha, volVectorField& U) const
+{ phase_->setInletVelocity(alpha, U); }
+void dpmCoupling::evolve(const volVectorField& U, const volScalarField& p) { phase_->evolve(U, p); }
+void dpmCoupling::write() { phase_->write(); }
+void dpmCoupling::writeSummary() const { phase_->writeSummary(); }
+
+} // End namespace Foam

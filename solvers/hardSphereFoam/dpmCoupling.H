@@ -1,0 +1,75 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::dpmCoupling
+
+Description
+    Owns the hard-sphere particle phase (dpmLib) of hardSphereFoam and
+    exchanges with the gas: void fraction (thesis eqs. 2.44-2.48), drag
+    coefficients per cell (semi-implicit), the distributor inlet velocity,
+    and, after the gas solve, the forces of eq. 2.34 on every particle
+    followed by the collisions of the time step. Turns constant/dpmProperties
+    and constant/gasProperties into plain dpmLib settings; refuses meshes that
+    are not a uniform Cartesian blockMesh.
+
+SourceFiles
+    dpmCoupling.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef dpmCoupling_H
+#define dpmCoupling_H
+
+#include "fvMesh.H"
+#include "volFields.H"
+#include "uniformDimensionedFields.H"
+
+#include <memory>
+
+namespace Foam
+{
+
+class dpmCoupling
+{
+public:
+
+    //- The dimension-specific particle phase (dpmLib types stay in dpmCoupling.C).
+    class phase;
+
+    dpmCoupling(const fvMesh& mesh, const uniformDimensionedVectorField& g);
+    ~dpmCoupling();
+
+    scalar gasDensity() const;
+    scalar gasViscosity() const;
+
+    //- Gas void fraction per cell.
+    void voidFraction(volScalarField& alpha);
+
+    //- Drag per unit volume: K = sum Vp beta/(1 - eps) w / V and K Up (eq. 2.34).
+    void dragCoefficients
+    (
+        const volVectorField& U,
+        const volScalarField& alpha,
+        volScalarField& K,
+        volVectorField& KUp
+    );
+
+    //- Distributor inlet: interstitial velocity = superficial velocity / eps.
+    void setInletVelocity(const volScalarField& alpha, volVectorField& U) const;
+
+    //- Forces of eq. 2.34 from the new gas fields, then the collisions of DT.
+    void evolve(const volVectorField& U, const volScalarField& p);
+
+    //- Time series (bed pressure drop, momentum exchange) at every step.
+    void write();
+
+    //- postProcessing/summary.json.
+    void writeSummary() const;
+
+private:
+
+    std::unique_ptr<phase> phase_;
+};
+
+} // End namespace Foam
+
+#endif

@@ -97,3 +97,10 @@ case_test(hardSphereFoam.gridTooFine tests/cases/fixedBed ${HSF} fail
 case_test(hardSphereFoam.wrongDimension tests/cases/fixedBed ${HSF} fail
     --edit "s/^dimension 3/dimension 2/" constant/dpmProperties
     --log "a 2-D case needs a one-cell-thick")
+# The bubbling bed's first 100 steps: the momentum the gas loses equals what the particles
+# gain to round-off in every step; the bed starts lifting (pressure drop above zero).
+case_test(hardSphereFoam.bubblingBedMomentumExchange bubblingBed ${HSF} ok
+    --edit "s/^endTime         10@SEMI@/endTime 0.01@SEMI@/" system/controlDict
+    --check "s['maxMomentumExchangeRelativeError'] < 1e-12"
+    --check "s['nParticles'] == 16000 and s['pressureDropLast'] > 0"
+    --check "abs(s['uMf']/0.3010 - 1) < 0.01")

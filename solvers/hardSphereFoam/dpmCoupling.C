@@ -9,6 +9,7 @@
 #include "cyclicPolyPatch.H"
 #include "Switch.H"
 
+#include <chrono>
 #include <numeric>
 
 #include "dpm/drag/dragLaw.hpp"
@@ -45,6 +46,13 @@ public:
 
 namespace
 {
+
+using steadyClock = std::chrono::steady_clock;
+
+double secondsSince(steadyClock::time_point t0)
+{
+    return std::chrono::duration<double>(steadyClock::now() - t0).count();
+}
 
 [[noreturn]] void fatal(const std::string& what)
 {
@@ -187,6 +195,8 @@ private:
     long nDp_ = 0;
     std::array<double, D> gasLoss_{}, particleGain_{}, meanSlip_{};
     bool frozen_ = false;
+    double couplingSeconds_ = 0;
+    double statisticsStart_ = 0, bedVoidFraction_ = -1, uMfBed_ = 0;     // void fraction, drag coefficients, particle forces
     dpm::RunStart start_;
     clockTime clock_;
     std::unique_ptr<OFstream> dpFile_, exchangeFile_;
@@ -233,6 +243,20 @@ phaseOf<D>::phaseOf(const fvMesh& mesh, const IOdictionary& props, const vector&
     const double bottomArea = D == 2 ? width*dpm::virtualDepth(dp) : width*(grid_.hi[1] - grid_.lo[1]);
     buoyantWeightPerArea_ = weight/bottomArea;
     start_ = dpm::RunStart{sim_->energies(), 0.0, sim_->time()};
+    {
+        dpm::computeVoidFraction(grid_, sim_->particles().r, sim_->particles().radius, vf_);
+        double sum = 0;
+        long count = 0;
+        for (double e : vf_.eps) if (e < 0.8) { sum += e; ++count; }
+        bedVoidFraction_ = count > 0 ? sum/count : 1.0;
+        if (bedVoidFraction_ < 1.0)
+        {
+            try { uMfBed_ = dpm::minimumFluidizationVelocity(system_, bedVoidFraction_); }
+            catch (const dpm::Error&) { uMfBed_ = 0; }
+        }
+        Info<< "Initial bed void fraction (cells below 0.8): " << bedVoidFraction_
+            << ", u_mf at it: " << uMfBed_ << " m/s" << endl;
+    }
     Info<< "Particles: " << label(p.size()) << ", gas density " << gas.density << " kg/m3"
         << ", u_mf (Ergun force balance) = " << uMf_ << " m/s, terminal velocity "
         << uTerminal_ << " m/s"
@@ -252,8 +276,9 @@ void phaseOf<D>::readCoupling(const dictionary& dict)
     dpmDictionary::checkKeywords
     (
         dict, {"dragModel", model + "Coeffs", "inlet", "outlet", "minimumFluidizationVoidFraction",
-               "minVoidFraction", "maxVoidFractionForDrag", "frozenParticles"}
+               "minVoidFraction", "maxVoidFractionForDrag", "frozenParticles", "statisticsStartTime"}
     );
+    statisticsStart_ = dict.getOrDefault<scalar>("statisticsStartTime", 0);
     frozen_ = dict.getOrDefault<Switch>("frozenParticles", false);
     try
     {
@@ -304,6 +329,7 @@ void phaseOf<D>::readCoupling(const dictionary& dict)
 template<int D>
 void phaseOf<D>::voidFraction(volScalarField& alpha)
 {
+    const auto t0 = steadyClock::now();
     // particles are all at the current time between steps (no lazy offsets)
     dpm::computeVoidFraction(grid_, sim_->particles().r, sim_->particles().radius, vf_);
     scalarField& a = alpha.primitiveFieldRef();
@@ -325,12 +351,14 @@ void phaseOf<D>::voidFraction(volScalarField& alpha)
         for (const label c : mesh_.boundary()[inletPatch_].faceCells()) a[c] = fixedInletEps_;
     }
     alpha.correctBoundaryConditions();
+    couplingSeconds_ += secondsSince(t0);
 }
 
 template<int D>
 void phaseOf<D>::dragCoefficients(const volVectorField& U, const volScalarField& alpha,
                                   volScalarField& K, volVectorField& KUp)
 {
+    const auto t0 = steadyClock::now();
     const auto& p = sim_->particles();
     const std::size_t n = p.size();
     weights_.build(grid_, p.r);
@@ -365,6 +393,7 @@ void phaseOf<D>::dragCoefficients(const volVectorField& U, const volScalarField&
     }
     K.correctBoundaryConditions();
     KUp.correctBoundaryConditions();
+    couplingSeconds_ += secondsSince(t0);
 }
 
 template<int D>
@@ -384,6 +413,7 @@ void phaseOf<D>::setInletVelocity(const volScalarField& alpha, volVectorField& U
 template<int D>
 void phaseOf<D>::evolve(const volVectorField& U, const volScalarField& p)
 {
+    const auto t0 = steadyClock::now();
     auto& part = sim_->particles();
     const std::size_t n = part.size();
     const volVectorField gradP(fvc::grad(p));
@@ -415,6 +445,7 @@ void phaseOf<D>::evolve(const volVectorField& U, const volScalarField& p)
     }
     maxExchangeError_ = std::max(maxExchangeError_, mag2 > 0 ? std::sqrt(diff2/mag2) : 0.0);
     for (int d = 0; d < D; ++d) meanSlip_[d] = n > 0 ? particleGain_[d]/std::max(1e-300, std::accumulate(Kp_.begin(), Kp_.end(), 0.0)) : 0.0;
+    couplingSeconds_ += secondsSince(t0);
     const auto before = sim_->stats().collisions();
     try
     {
@@ -437,9 +468,12 @@ void phaseOf<D>::evolve(const volVectorField& U, const volScalarField& p)
     Info<< "Particles: " << label(sim_->stats().collisions() - before) << " collisions this step, "
         << label(sim_->stats().collisions()) << " in all" << endl;
     dp_ = bedPressureDrop(p);
-    dpSum_ += dp_;
-    dpSum2_ += dp_*dp_;
-    ++nDp_;
+    if (mesh_.time().value() > statisticsStart_ + 0.5*settings_.deltaT)
+    {
+        dpSum_ += dp_;
+        dpSum2_ += dp_*dp_;
+        ++nDp_;
+    }
 }
 
 template<int D>
@@ -500,9 +534,18 @@ void phaseOf<D>::writeSummary() const
     s.add("particleParticleCollisions", static_cast<long long>(st.particleCollisions));
     s.add("particleWallCollisions", static_cast<long long>(st.wallCollisions));
     s.add("collisionsPerWallSecond", wall > 0 ? st.collisions()/wall : 0.0);
+    // where the wall time goes: coupling kernels, the particle step's parts, the rest (gas)
+    const double particleStep = st.predictSeconds + st.listSeconds + st.eventSeconds;
+    s.add("couplingWallTime", couplingSeconds_);
+    s.add("eventRepredictionWallTime", st.predictSeconds);
+    s.add("neighbourListWallTime", st.listSeconds);
+    s.add("collisionWallTime", st.eventSeconds);
+    s.add("gasSolveAndOtherWallTime", wall - couplingSeconds_ - particleStep);
     s.add("gasDensity", gas.density);
     s.add("uMf", uMf_);
     s.add("terminalVelocity", uTerminal_);
+    s.add("initialBedVoidFraction", bedVoidFraction_);
+    s.add("uMfAtInitialBedVoidFraction", uMfBed_);
     s.add("superficialVelocity", superficial_);
     s.add("pressureDropMean", mean);
     s.add("pressureDropStd", std::sqrt(var));

@@ -55,7 +55,7 @@ double collisionRate(const Case& c, double collisionsPerParticle)
     InitialFill fill;
     Settings s = periodicBox(c, fill);
     // one step holds about one collision per particle
-    const double vT = 1.0, phiGap = c.phi > 0.6 ? 0.02 : 0.2;
+    const double vT = 1.0, phiGap = c.phi > 0.6 ? 0.05 : 0.2;
     s.deltaT = phiGap*1e-3/vT;
     Simulation<D> sim(s, generateParticles<D>(s, fill, needsRotation(s)));
     // An inelastic gas cools; rescaling velocities to T = 1 after each step keeps the

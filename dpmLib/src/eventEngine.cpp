@@ -160,7 +160,9 @@ template<int D, bool Rough>
     bool over = false;
     const double dt = pairCollisionTime(rr, rv, vv, sigma*sigma, horizon - tref, over);
     if (over) overlapped = true;
-    return tref + dt;
+    // a collision after the horizon is never processed before everything is re-predicted,
+    // so it is dropped here: no queue updates for it
+    return tref + dt <= horizon ? tref + dt : never;
 }
 
 template<int D, bool Rough>

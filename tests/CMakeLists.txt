@@ -104,3 +104,7 @@ case_test(hardSphereFoam.bubblingBedMomentumExchange bubblingBed ${HSF} ok
     --check "s['maxMomentumExchangeRelativeError'] < 1e-12"
     --check "s['nParticles'] == 16000 and s['pressureDropLast'] > 0"
     --check "abs(s['uMf']/0.3010 - 1) < 0.01")
+# A nozzle patch next to the distributor gets its own superficial velocity (a jet).
+case_test(hardSphereFoam.jetPatch tests/cases/jetColumn blockMesh+topoSet+createPatch:-overwrite+hardSphereFoam ok
+    --check "abs(s['superficialInflow_jet']/(2*0.005**2) - 1) < 1e-9"
+    --check "abs(s['superficialInflow_inlet']/(0.2*(0.01**2 - 0.005**2)) - 1) < 1e-9")

@@ -187,7 +187,10 @@ private:
     dpm::GridWeights<D> weights_;
     std::vector<double> Kp_, epsP_, work_;
     dpm::GasParticleSystem system_;
-    double cellVolume_ = 1, uMf_ = 0, uTerminal_ = 0, superficial_ = 0, fixedInletEps_ = -1, maxVoidFractionForDrag_;
+    struct Inflow { label patch = -1; double superficial = 0, fixedEps = -1; };
+    Inflow readInflow(const dictionary& dict) const;
+    std::vector<Inflow> inflows_;
+    double cellVolume_ = 1, uMf_ = 0, uTerminal_ = 0, superficial_ = 0, maxVoidFractionForDrag_;
     double minVoidFraction_, buoyantWeightPerArea_ = 0;
     label inletPatch_ = -1, outletPatch_ = -1;
     // statistics
@@ -195,6 +198,7 @@ private:
     long nDp_ = 0;
     std::array<double, D> gasLoss_{}, particleGain_{}, meanSlip_{};
     bool frozen_ = false;
+    const volVectorField* lastU_ = nullptr;
     double couplingSeconds_ = 0;
     double statisticsStart_ = 0, bedVoidFraction_ = -1, uMfBed_ = 0;     // void fraction, drag coefficients, particle forces
     dpm::RunStart start_;
@@ -276,7 +280,7 @@ void phaseOf<D>::readCoupling(const dictionary& dict)
     dpmDictionary::checkKeywords
     (
         dict, {"dragModel", model + "Coeffs", "inlet", "outlet", "minimumFluidizationVoidFraction",
-               "minVoidFraction", "maxVoidFractionForDrag", "frozenParticles", "statisticsStartTime"}
+               "minVoidFraction", "maxVoidFractionForDrag", "frozenParticles", "statisticsStartTime", "jets"}
     );
     statisticsStart_ = dict.getOrDefault<scalar>("statisticsStartTime", 0);
     frozen_ = dict.getOrDefault<Switch>("frozenParticles", false);
@@ -312,18 +316,47 @@ void phaseOf<D>::readCoupling(const dictionary& dict)
         dpmDictionary::checkKeywords(out, {"patch"});
         outletPatch_ = patchIndex(mesh_, out, "patch");
     }
-    if (!dict.found("inlet")) return;                 // a closed box
-    const dictionary& in = dict.subDict("inlet");
+    if (dict.found("inlet"))                          // else a closed box
+    {
+        inflows_.push_back(readInflow(dict.subDict("inlet")));
+        inletPatch_ = inflows_.back().patch;
+    }
+    if (dict.found("jets"))
+    {
+        for (const entry& e : dict.subDict("jets"))
+        {
+            if (!e.isDict())
+            {
+                FatalIOErrorInFunction(dict) << "jets entry " << e.keyword() << " in " << dict.name()
+                    << " must be a dictionary { patch ...; superficialVelocity ...; }" << exit(FatalIOError);
+            }
+            inflows_.push_back(readInflow(e.dict()));
+        }
+    }
+    superficial_ = inflows_.empty() ? 0.0 : inflows_[0].superficial;
+}
+
+//- An inflow patch: the distributor or a jet nozzle, each with its own velocity.
+template<int D>
+typename phaseOf<D>::Inflow phaseOf<D>::readInflow(const dictionary& in) const
+{
     dpmDictionary::checkKeywords(in, {"patch", "superficialVelocity", "uMfMultiple", "fixedVoidFraction"});
-    inletPatch_ = patchIndex(mesh_, in, "patch");
+    Inflow f;
+    f.patch = patchIndex(mesh_, in, "patch");
     if (in.found("superficialVelocity") == in.found("uMfMultiple"))
     {
         FatalIOErrorInFunction(in)
             << "give either superficialVelocity (m/s) or uMfMultiple (times u_mf) in " << in.name()
             << exit(FatalIOError);
     }
-    superficial_ = in.found("uMfMultiple") ? in.get<scalar>("uMfMultiple")*uMf_ : in.get<scalar>("superficialVelocity");
-    fixedInletEps_ = in.getOrDefault<scalar>("fixedVoidFraction", -1);
+    f.superficial = in.found("uMfMultiple") ? in.get<scalar>("uMfMultiple")*uMf_ : in.get<scalar>("superficialVelocity");
+    f.fixedEps = in.getOrDefault<scalar>("fixedVoidFraction", -1);
+    if (f.fixedEps > 1)
+    {
+        FatalIOErrorInFunction(in) << "fixedVoidFraction " << f.fixedEps << " in " << in.name()
+            << " must lie in (0, 1]" << exit(FatalIOError);
+    }
+    return f;
 }
 
 template<int D>
@@ -346,9 +379,10 @@ void phaseOf<D>::voidFraction(volScalarField& alpha)
             );
         }
     }
-    if (fixedInletEps_ > 0 && inletPatch_ >= 0)
+    for (const Inflow& f : inflows_)
     {
-        for (const label c : mesh_.boundary()[inletPatch_].faceCells()) a[c] = fixedInletEps_;
+        if (f.fixedEps <= 0) continue;
+        for (const label c : mesh_.boundary()[f.patch].faceCells()) a[c] = f.fixedEps;
     }
     alpha.correctBoundaryConditions();
     couplingSeconds_ += secondsSince(t0);
@@ -399,14 +433,16 @@ void phaseOf<D>::dragCoefficients(const volVectorField& U, const volScalarField&
 template<int D>
 void phaseOf<D>::setInletVelocity(const volScalarField& alpha, volVectorField& U) const
 {
-    if (inletPatch_ < 0) return;
-    fvPatchVectorField& Ub = U.boundaryFieldRef()[inletPatch_];
-    const labelUList& cells = mesh_.boundary()[inletPatch_].faceCells();
-    const vectorField n(mesh_.boundary()[inletPatch_].nf());
-    forAll(Ub, f)
+    for (const Inflow& f : inflows_)
     {
-        const scalar eps = fixedInletEps_ > 0 ? fixedInletEps_ : alpha[cells[f]];
-        Ub[f] = -n[f]*superficial_/eps;
+        fvPatchVectorField& Ub = U.boundaryFieldRef()[f.patch];
+        const labelUList& cells = mesh_.boundary()[f.patch].faceCells();
+        const vectorField n(mesh_.boundary()[f.patch].nf());
+        forAll(Ub, i)
+        {
+            const scalar eps = f.fixedEps > 0 ? f.fixedEps : alpha[cells[i]];
+            Ub[i] = -n[i]*f.superficial/eps;
+        }
     }
 }
 
@@ -414,6 +450,7 @@ template<int D>
 void phaseOf<D>::evolve(const volVectorField& U, const volScalarField& p)
 {
     const auto t0 = steadyClock::now();
+    lastU_ = &U;
     auto& part = sim_->particles();
     const std::size_t n = part.size();
     const volVectorField gradP(fvc::grad(p));
@@ -547,6 +584,20 @@ void phaseOf<D>::writeSummary() const
     s.add("initialBedVoidFraction", bedVoidFraction_);
     s.add("uMfAtInitialBedVoidFraction", uMfBed_);
     s.add("superficialVelocity", superficial_);
+    for (const Inflow& f : inflows_)
+    {
+        // superficial volume flow through the patch, sum of eps U.S over its faces
+        const fvPatch& fp = mesh_.boundary()[f.patch];
+        const vectorField& Ub = lastU_->boundaryField()[f.patch];
+        const labelUList& cells = fp.faceCells();
+        double q = 0;
+        forAll(Ub, i)
+        {
+            const scalar eps = f.fixedEps > 0 ? f.fixedEps : vf_.eps[cells[i]];
+            q -= eps*(Ub[i] & fp.Sf()[i]);
+        }
+        s.add("superficialInflow_" + fp.name(), q);
+    }
     s.add("pressureDropMean", mean);
     s.add("pressureDropStd", std::sqrt(var));
     s.add("pressureDropLast", dp_);

@@ -24,10 +24,11 @@ done
 # shellcheck disable=SC1091
 source "$repo/bin/openfoamEnv" || exit 1
 if [ $keep = 1 ]; then mkdir -p "$work/postProcessing"; echo '{"previous": true}' > "$work/postProcessing/summary.json"; fi
-# several applications run in turn: blockMesh+hardSphereFoam
+# several applications run in turn: blockMesh+hardSphereFoam; app:arg passes arguments
 rc=0
 for a in ${app//+/ }; do
-    (cd "$work" && "$a" >> log 2>&1) || { rc=$?; break; }
+    # shellcheck disable=SC2086
+    (cd "$work" && ${a//:/ } >> log 2>&1) || { rc=$?; break; }
 done
 status=0
 if [ "$expect" = ok ] && [ $rc -ne 0 ]; then echo "FAIL: $app exited with $rc"; status=1; fi

@@ -239,6 +239,7 @@ void HardSphereEngine<D, Rough>::predictAll(double horizon)
         if (overlapped) overlapI = i;
         evTime_[i] = c.time;
         evPartner_[i] = c.partner;
+        evPartnerCount_[i] = c.partner >= 0 ? count_[c.partner] : 0;
     }
     if (overlapI >= 0)
     {
@@ -250,7 +251,6 @@ void HardSphereEngine<D, Rough>::predictAll(double horizon)
             if (over) overlapError(i, *k, std::max(h_[i].t, h_[*k].t));
         }
     }
-    for (int i = 0; i < n; ++i) evPartnerCount_[i] = evPartner_[i] >= 0 ? count_[evPartner_[i]] : 0;
     queue_.assign(evTime_);
     stats_.pairPredictions += static_cast<std::int64_t>(nlist_.totalEntries());
     stats_.predictSeconds += secondsSince(t0);

@@ -52,6 +52,8 @@ private:
     Candidate bestEvent(int i, double horizon, bool& overlapped) const;
     // event handling
     void processTop(double horizon);
+    Body<D> body(int k) const;
+    void storeBody(const Body<D>& b, int k);
     void collidePair(int i, int j);
     void collideWall(int i, int w);
     void predictAndImprove(int i, double horizon);
@@ -261,10 +263,11 @@ void HardSphereEngine<D, Rough>::predictAndImprove(int i, double horizon)
 {
     Candidate best = ownEvent(i, horizon);
     bool overlapped = false;
+    const Hot& a = h_[i];
     for (const int* k = nlist_.begin(i); k != nlist_.end(i); ++k)
     {
         const int j = *k;
-        const double tc = pairTime(i, j, horizon, overlapped);
+        const double tc = pairTimeOf(a, h_[j], horizon, overlapped);
         if (overlapped) overlapError(i, j, now_);
         if (tc == never) continue;
         if (tc < best.time) best = {tc, j};
@@ -316,30 +319,34 @@ void HardSphereEngine<D, Rough>::rebuildLists(double T)
 }
 
 template<int D, bool Rough>
+Body<D> HardSphereEngine<D, Rough>::body(int k) const
+{
+    Body<D> b;
+    for (int d = 0; d < D; ++d) b.v[d] = h_[k].v[d];
+    if constexpr (Rough) for (int c = 0; c < rotationComponents<D>; ++c) b.omega[c] = p_.omega[c][k];
+    b.invMass = p_.invMass[k];
+    b.invInertia = 1.0/p_.inertia[k];
+    b.radius = h_[k].R;
+    return b;
+}
+
+template<int D, bool Rough>
+void HardSphereEngine<D, Rough>::storeBody(const Body<D>& b, int k)
+{
+    for (int d = 0; d < D; ++d) h_[k].v[d] = b.v[d];
+    if constexpr (Rough) for (int c = 0; c < rotationComponents<D>; ++c) p_.omega[c][k] = b.omega[c];
+}
+
+template<int D, bool Rough>
 void HardSphereEngine<D, Rough>::collidePair(int i, int j)
 {
     Vec<D> n;
     for (int d = 0; d < D; ++d) n[d] = box_.minImage(d, h_[i].r[d] - h_[j].r[d]);
     n.normalize();
-    Body<D> a, b;
-    auto load = [&](Body<D>& body, int k)
-    {
-        for (int d = 0; d < D; ++d) body.v[d] = h_[k].v[d];
-        if constexpr (Rough) for (int c = 0; c < rotationComponents<D>; ++c) body.omega[c] = p_.omega[c][k];
-        body.invMass = p_.invMass[k];
-        body.invInertia = 1.0/p_.inertia[k];
-        body.radius = h_[k].R;
-    };
-    auto store = [&](const Body<D>& body, int k)
-    {
-        for (int d = 0; d < D; ++d) h_[k].v[d] = body.v[d];
-        if constexpr (Rough) for (int c = 0; c < rotationComponents<D>; ++c) p_.omega[c][k] = body.omega[c];
-    };
-    load(a, i);
-    load(b, j);
+    Body<D> a = body(i), b = body(j);
     const auto out = collide<D, Rough>(a, b, n, s_.particleParticle, s_.minco);
-    store(a, i);
-    store(b, j);
+    storeBody(a, i);
+    storeBody(b, j);
     stats_.dissipation.particleNormal += out.dissipatedNormal;
     stats_.dissipation.particleTangential += out.dissipatedTangential;
     ++stats_.particleCollisions;
@@ -350,15 +357,9 @@ void HardSphereEngine<D, Rough>::collideWall(int i, int w)
 {
     Vec<D> n = Vec<D>::Zero();
     n[w/2] = Box<D>::wallNormalSign(w);
-    Body<D> a, wall;
-    for (int d = 0; d < D; ++d) a.v[d] = h_[i].v[d];
-    if constexpr (Rough) for (int c = 0; c < rotationComponents<D>; ++c) a.omega[c] = p_.omega[c][i];
-    a.invMass = p_.invMass[i];
-    a.invInertia = 1.0/p_.inertia[i];
-    a.radius = h_[i].R;
+    Body<D> a = body(i), wall;
     const auto out = collide<D, Rough>(a, wall, n, s_.particleWall, s_.minco);
-    for (int d = 0; d < D; ++d) h_[i].v[d] = a.v[d];
-    if constexpr (Rough) for (int c = 0; c < rotationComponents<D>; ++c) p_.omega[c][i] = a.omega[c];
+    storeBody(a, i);
     stats_.dissipation.wallNormal += out.dissipatedNormal;
     stats_.dissipation.wallTangential += out.dissipatedTangential;
     ++stats_.wallCollisions;

@@ -199,7 +199,7 @@ private:
     std::array<double, D> gasLoss_{}, particleGain_{}, meanSlip_{};
     bool frozen_ = false;
     const volVectorField* lastU_ = nullptr;
-    double couplingSeconds_ = 0;
+    double couplingSeconds_ = 0, lastProgress_ = 0;
     double statisticsStart_ = 0, bedVoidFraction_ = -1, uMfBed_ = 0;     // void fraction, drag coefficients, particle forces
     dpm::RunStart start_;
     clockTime clock_;
@@ -528,6 +528,16 @@ double phaseOf<D>::bedPressureDrop(const volScalarField& p) const
 template<int D>
 void phaseOf<D>::write()
 {
+    const double wall = clock_.elapsedTime();
+    if (wall - lastProgress_ >= 10 || mesh_.time().value() + 0.5*settings_.deltaT >= mesh_.time().endTime().value())
+    {
+        lastProgress_ = wall;
+        const double done = mesh_.time().value() - start_.startTime;
+        const double left = mesh_.time().endTime().value() - mesh_.time().value();
+        Info<< "Progress: t = " << mesh_.time().value() << " s, wall " << wall << " s, left ~ "
+            << (done > 0 ? wall/done*left : 0.0) << " s, collisions/s "
+            << sim_->stats().collisions()/std::max(wall, 1e-9) << endl;
+    }
     const double mean = dpSum_/std::max(nDp_, 1L);
     const double var = std::max(dpSum2_/std::max(nDp_, 1L) - mean*mean, 0.0);
     *dpFile_ << mesh_.time().value() << ' ' << dp_ << ' ' << mean << ' ' << std::sqrt(var) << endl;

@@ -108,3 +108,6 @@ case_test(hardSphereFoam.bubblingBedMomentumExchange bubblingBed ${HSF} ok
 case_test(hardSphereFoam.jetPatch tests/cases/jetColumn blockMesh+topoSet+createPatch:-overwrite+hardSphereFoam ok
     --check "abs(s['superficialInflow_jet']/(2*0.005**2) - 1) < 1e-9"
     --check "abs(s['superficialInflow_inlet']/(0.2*(0.01**2 - 0.005**2)) - 1) < 1e-9")
+case_test(hardSphereFoam.unknownVoidFraction2D bubblingBed ${HSF} fail
+    --edit "s/    dragModel       ergunWenYu@SEMI@/    dragModel ergunWenYu@SEMI@ voidFraction2D areaOnly@SEMI@/" constant/dpmProperties
+    --log "voidFraction2D areaOnly" --log "virtualDepth")

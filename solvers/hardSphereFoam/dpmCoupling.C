@@ -197,7 +197,7 @@ private:
     double dpSum_ = 0, dpSum2_ = 0, dp_ = 0, maxExchangeError_ = 0;
     long nDp_ = 0;
     std::array<double, D> gasLoss_{}, particleGain_{}, meanSlip_{};
-    bool frozen_ = false;
+    bool frozen_ = false, virtualDepthVoidFraction_ = false;
     const volVectorField* lastU_ = nullptr;
     double couplingSeconds_ = 0, lastProgress_ = 0;
     double statisticsStart_ = 0, bedVoidFraction_ = -1, uMfBed_ = 0;     // void fraction, drag coefficients, particle forces
@@ -280,8 +280,17 @@ void phaseOf<D>::readCoupling(const dictionary& dict)
     dpmDictionary::checkKeywords
     (
         dict, {"dragModel", model + "Coeffs", "inlet", "outlet", "minimumFluidizationVoidFraction",
-               "minVoidFraction", "maxVoidFractionForDrag", "frozenParticles", "statisticsStartTime", "jets"}
+               "minVoidFraction", "maxVoidFractionForDrag", "frozenParticles", "statisticsStartTime", "jets",
+               "voidFraction2D"}
     );
+    const word vf2D = dict.getOrDefault<word>("voidFraction2D", "hoomans");
+    if (vf2D != "hoomans" && vf2D != "virtualDepth")
+    {
+        FatalIOErrorInFunction(dict) << "voidFraction2D " << vf2D << " in " << dict.name()
+            << " must be hoomans (eq. 2.48) or virtualDepth (particle volume / eq. 2.50 cell volume)"
+            << exit(FatalIOError);
+    }
+    virtualDepthVoidFraction_ = vf2D == "virtualDepth";
     statisticsStart_ = dict.getOrDefault<scalar>("statisticsStartTime", 0);
     frozen_ = dict.getOrDefault<Switch>("frozenParticles", false);
     try
@@ -365,6 +374,13 @@ void phaseOf<D>::voidFraction(volScalarField& alpha)
     const auto t0 = steadyClock::now();
     // particles are all at the current time between steps (no lazy offsets)
     dpm::computeVoidFraction(grid_, sim_->particles().r, sim_->particles().radius, vf_);
+    if (D == 2 && virtualDepthVoidFraction_)
+    {
+        // eps = 1 - particle volume / virtual cell volume (eq. 2.50) instead of eq. 2.48:
+        // the same volumes the particles' buoyancy -Vp grad p is counted with
+        dpm::particleVolumePerCell(vf_.weights, sim_->particles().radius, grid_.nCells(), work_);
+        for (int c = 0; c < grid_.nCells(); ++c) vf_.eps[c] = 1.0 - work_[c]/cellVolume_;
+    }
     scalarField& a = alpha.primitiveFieldRef();
     forAll(a, c)
     {

@@ -497,7 +497,8 @@ void phaseOf<D>::evolve(const volVectorField& U, const volScalarField& p)
         diff2 += (gasLoss_[d] - particleGain_[d])*(gasLoss_[d] - particleGain_[d]);
     }
     maxExchangeError_ = std::max(maxExchangeError_, mag2 > 0 ? std::sqrt(diff2/mag2) : 0.0);
-    for (int d = 0; d < D; ++d) meanSlip_[d] = n > 0 ? particleGain_[d]/std::max(1e-300, std::accumulate(Kp_.begin(), Kp_.end(), 0.0)) : 0.0;
+    const double Ksum = std::max(1e-300, std::accumulate(Kp_.begin(), Kp_.end(), 0.0));
+    for (int d = 0; d < D; ++d) meanSlip_[d] = particleGain_[d]/Ksum;   // drag-weighted u - v
     couplingSeconds_ += secondsSince(t0);
     const auto before = sim_->stats().collisions();
     try

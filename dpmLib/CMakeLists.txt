@@ -10,14 +10,18 @@ add_library(dpm STATIC
     src/drag/kochHill.cpp
     src/drag/modifiedHappel.cpp
     src/drag/wenYu.cpp
+    src/energyBudget.cpp
     src/eventEngine.cpp
     src/eventQueue.cpp
     src/externalForce.cpp
     src/fluidization.cpp
+    src/flowStructure.cpp
     src/fluidGrid.cpp
     src/gridWeights.cpp
     src/initialParticles.cpp
+    src/momentumBudget.cpp
     src/neighbourList.cpp
+    src/particleOutput.cpp
     src/particleRun.cpp
     src/particles.cpp
     src/simulation.cpp
@@ -26,6 +30,12 @@ add_library(dpm STATIC
 )
 target_include_directories(dpm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(dpm PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
+# HDF5 (serial, C API) for the particle output; FindHDF5's C component needs C enabled.
+# Public so that tests can read the files back with the same library.
+enable_language(C)
+find_package(HDF5 REQUIRED COMPONENTS C)
+target_include_directories(dpm SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS})
+target_link_libraries(dpm PUBLIC ${HDF5_C_LIBRARIES})
 # No fused multiply-add contraction: the same pair prediction must round the same way
 # wherever the compiler inlines it (trajectories must not depend on list sizes).
 target_compile_options(dpm PRIVATE -Wall -Wextra -ffp-contract=off)

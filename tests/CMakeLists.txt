@@ -7,11 +7,15 @@ set(DPM_UNIT_TESTS
     couplingKernelsTest
     dragTest
     dynamicsTest
+    energyBudgetTest
     eventQueueTest
     engineTest
+    flowStructureTest
     fluidizationTest
     initialParticlesTest
     kineticTheoryTest
+    momentumBudgetTest
+    particleOutputTest
 )
 foreach(name ${DPM_UNIT_TESTS})
     add_executable(${name} unit/${name}.cpp)
@@ -86,8 +90,8 @@ case_test(hardSphereFoam.fixedBedErgun21bar tests/cases/fixedBed ${HSF} ok
     --check "s['gasDensity'] > 24" --check "${ERGUN}")
 # Bad input to the coupled solver.
 case_test(hardSphereFoam.unknownDragLaw tests/cases/fixedBed ${HSF} fail
-    --edit "s/dragModel ergunWenYu/dragModel stokesDrag/" constant/dpmProperties
-    --log "Unknown drag law stokesDrag" --log "wenYu")
+    --edit "s/dragModel ErgunWenYu/dragModel stokesDrag/" constant/dpmProperties
+    --log "Unknown drag law stokesDrag" --log "WenYu")
 case_test(hardSphereFoam.nonUniformMesh tests/cases/fixedBed ${HSF} fail
     --edit "s/simpleGrading (1 1 1)/simpleGrading (1 1 2)/" system/blockMeshDict
     --log "uniform Cartesian")
@@ -109,5 +113,8 @@ case_test(hardSphereFoam.jetPatch tests/cases/jetColumn blockMesh+topoSet+create
     --check "abs(s['superficialInflow_jet']/(2*0.005**2) - 1) < 1e-9"
     --check "abs(s['superficialInflow_inlet']/(0.2*(0.01**2 - 0.005**2)) - 1) < 1e-9")
 case_test(hardSphereFoam.unknownVoidFraction2D bubblingBed ${HSF} fail
-    --edit "s/    dragModel       ergunWenYu@SEMI@/    dragModel ergunWenYu@SEMI@ voidFraction2D areaOnly@SEMI@/" constant/dpmProperties
+    --edit "s/    dragModel       ErgunWenYu@SEMI@/    dragModel ErgunWenYu@SEMI@ voidFraction2D areaOnly@SEMI@/" constant/dpmProperties
     --log "voidFraction2D areaOnly" --log "virtualDepth")
+# bin/plotBed on a small synthetic case: five PNGs that show the bed; missing data named.
+add_test(NAME plotBedScript COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot/testPlotBed.py)
+set_tests_properties(plotBedScript PROPERTIES LABELS unit)

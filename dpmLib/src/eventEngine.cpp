@@ -362,6 +362,7 @@ void HardSphereEngine<D, Rough>::collideWall(int i, int w)
     storeBody(a, i);
     stats_.dissipation.wallNormal += out.dissipatedNormal;
     stats_.dissipation.wallTangential += out.dissipatedTangential;
+    for (int d = 0; d < D; ++d) stats_.wallImpulse[w][d] += out.J[d];
     ++stats_.wallCollisions;
 }
 

@@ -4,38 +4,42 @@
 namespace dpm {
 
 template<int D>
-double UniformAcceleration<D>::kick(ParticleStore<D>& p, double dt) const
+KickResult UniformAcceleration<D>::kick(ParticleStore<D>& p, double dt) const
 {
-    double work = 0;
+    KickResult k;
     for (int d = 0; d < D; ++d)
     {
         if (a_[d] == 0.0) continue;
         const double dv = a_[d]*dt;
         auto& v = p.v[d];
+        double mass = 0;
         for (std::size_t i = 0; i < p.size(); ++i)
         {
-            work += p.mass[i]*dv*(v[i] + 0.5*dv);
+            k.work += p.mass[i]*dv*(v[i] + 0.5*dv);
+            mass += p.mass[i];
             v[i] += dv;
         }
+        k.impulse[d] = mass*dv;
     }
-    return work;
+    return k;
 }
 
 template<int D>
-double ParticleAcceleration<D>::kick(ParticleStore<D>& p, double dt) const
+KickResult ParticleAcceleration<D>::kick(ParticleStore<D>& p, double dt) const
 {
-    double work = 0;
+    KickResult k;
     for (int d = 0; d < D; ++d)
     {
         if (a[d].size() != p.size()) continue;
         for (std::size_t i = 0; i < p.size(); ++i)
         {
             const double dv = a[d][i]*dt;
-            work += p.mass[i]*dv*(p.v[d][i] + 0.5*dv);
+            k.work += p.mass[i]*dv*(p.v[d][i] + 0.5*dv);
+            k.impulse[d] += p.mass[i]*dv;
             p.v[d][i] += dv;
         }
     }
-    return work;
+    return k;
 }
 
 template class ParticleAcceleration<2>;

@@ -66,13 +66,20 @@ Simulation<D>::Simulation(const Settings& s, ParticleStore<D> particles, double 
         forces_.push_back(std::make_unique<UniformAcceleration<D>>("gravity", s_.gravity));
     if (nonZero(s_.externalAcceleration))
         forces_.push_back(std::make_unique<UniformAcceleration<D>>("externalAcceleration", s_.externalAcceleration));
+    forceTotals_.resize(forces_.size());
     engine_ = makeEventEngine<D>(p_, s_, startTime);
 }
 
 template<int D>
 void Simulation<D>::step()
 {
-    for (const auto& f : forces_) externalWork_ += f->kick(p_, s_.deltaT);
+    for (std::size_t k = 0; k < forces_.size(); ++k)
+    {
+        const KickResult r = forces_[k]->kick(p_, s_.deltaT);
+        externalWork_ += r.work;
+        forceTotals_[k].work += r.work;
+        for (int d = 0; d < 3; ++d) forceTotals_[k].impulse[d] += r.impulse[d];
+    }
     ++steps_;
     time_ = startTime_ + static_cast<double>(steps_)*s_.deltaT;   // no drift from summing DT
     engine_->advanceTo(time_);
@@ -90,8 +97,28 @@ void Simulation<D>::hold()
 template<int D>
 ExternalForce<D>& Simulation<D>::addForce(std::unique_ptr<ExternalForce<D>> force)
 {
+    for (const auto& f : forces_)
+        if (f->name() == force->name()) throw Error("external force " + force->name() + " added twice");
     forces_.push_back(std::move(force));
+    forceTotals_.emplace_back();
     return *forces_.back();
+}
+
+template<int D>
+const KickResult& Simulation<D>::forceTotals(const std::string& name) const
+{
+    for (std::size_t k = 0; k < forces_.size(); ++k)
+        if (forces_[k]->name() == name) return forceTotals_[k];
+    static const KickResult none;
+    return none;
+}
+
+template<int D>
+std::vector<std::string> Simulation<D>::forceNames() const
+{
+    std::vector<std::string> names;
+    for (const auto& f : forces_) names.push_back(f->name());
+    return names;
 }
 
 template<int D>

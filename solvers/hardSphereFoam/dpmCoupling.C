@@ -8,6 +8,7 @@
 #include "fvc.H"
 #include "cyclicPolyPatch.H"
 #include "Switch.H"
+#include "Function1.H"
 
 #include <chrono>
 #include <numeric>
@@ -17,6 +18,7 @@
 #include "dpm/fluidGrid.hpp"
 #include "dpm/fluidization.hpp"
 #include "dpm/gridWeights.hpp"
+#include "dpm/momentumBudget.hpp"
 #include "dpm/particleRun.hpp"
 #include "dpm/simulation.hpp"
 #include "dpm/summary.hpp"
@@ -175,23 +177,36 @@ public:
 private:
     void readCoupling(const dictionary& dict);
     double bedPressureDrop(const volScalarField& p) const;
+    //- The distributor's superficial velocity now (the first inflow; 0 if none).
+    double superficialVelocity() const
+    { return inflows_.empty() ? 0.0 : inflows_[0].at(mesh_.time().value()); }
+    void writeForceBalance();
     void writeVoidFractionProfile() const;
 
     const fvMesh& mesh_;
     dpm::Settings settings_;
     dpm::FluidGrid<D> grid_;
     std::unique_ptr<dpm::Simulation<D>> sim_;
-    dpm::ParticleAcceleration<D>* gasForce_ = nullptr;
+    dpm::ParticleAcceleration<D>* dragForce_ = nullptr;
+    dpm::ParticleAcceleration<D>* pressureForce_ = nullptr;
     std::unique_ptr<dpm::DragLaw> drag_;
     dpm::VoidFractionField vf_;
     dpm::GridWeights<D> weights_;
     std::vector<double> Kp_, epsP_, work_;
     dpm::GasParticleSystem system_;
-    struct Inflow { label patch = -1; double superficial = 0, fixedEps = -1; };
+    //- An inflow patch; its superficial velocity is a Function1 of time (constant,
+    //  table, ramp ...) times scale (u_mf for uMfMultiple, else 1).
+    struct Inflow
+    {
+        label patch = -1;
+        std::shared_ptr<Function1<scalar>> superficial;
+        double scale = 1, fixedEps = -1;
+        double at(double t) const { return scale*superficial->value(t); }
+    };
     Inflow readInflow(const dictionary& dict) const;
     std::vector<Inflow> inflows_;
-    double cellVolume_ = 1, uMf_ = 0, uTerminal_ = 0, superficial_ = 0, maxVoidFractionForDrag_;
-    double minVoidFraction_, buoyantWeightPerArea_ = 0;
+    double cellVolume_ = 1, uMf_ = 0, uTerminal_ = 0, maxVoidFractionForDrag_;
+    double minVoidFraction_, buoyantWeightPerArea_ = 0, bottomArea_ = 1;
     label inletPatch_ = -1, outletPatch_ = -1;
     // statistics
     double dpSum_ = 0, dpSum2_ = 0, dp_ = 0, maxExchangeError_ = 0;
@@ -203,7 +218,12 @@ private:
     double statisticsStart_ = 0, bedVoidFraction_ = -1, uMfBed_ = 0;     // void fraction, drag coefficients, particle forces
     dpm::RunStart start_;
     clockTime clock_;
-    std::unique_ptr<OFstream> dpFile_, exchangeFile_;
+    std::unique_ptr<OFstream> dpFile_, exchangeFile_, forceFile_;
+    dpm::MomentumSnapshot lastSnapshot_, statisticsSnapshot_;
+    bool statisticsStarted_ = false;
+    //- Vertical -sum over cells of (1 - eps) V grad p: the pressure force the particles
+    //  would get if their volume were spread as the void fraction spreads it.
+    double cellPressureForce_ = 0;
 };
 
 template<int D>
@@ -232,10 +252,16 @@ phaseOf<D>::phaseOf(const fvMesh& mesh, const IOdictionary& props, const vector&
     {
         fatal(std::string(e.what()) + " (constant/dpmProperties)");
     }
-    gasForce_ = static_cast<dpm::ParticleAcceleration<D>*>
-    (
-        &sim_->addForce(std::make_unique<dpm::ParticleAcceleration<D>>())
-    );
+    auto addGasForce = [&](const char* name)
+    {
+        return static_cast<dpm::ParticleAcceleration<D>*>
+        (
+            &sim_->addForce(std::make_unique<dpm::ParticleAcceleration<D>>(name))
+        );
+    };
+    dragForce_ = addGasForce("drag");
+    pressureForce_ = addGasForce("pressureGradient");
+    lastSnapshot_ = dpm::momentumSnapshot(*sim_);
     // 2-D: the gas sees the virtual depth of eq. 2.50; 3-D: the cell volume
     const double dp = 2.0*settings_.species[fill.species].radius;
     const double rhoP = settings_.species[fill.species].density;
@@ -246,6 +272,7 @@ phaseOf<D>::phaseOf(const fvMesh& mesh, const IOdictionary& props, const vector&
     const double width = grid_.hi[0] - grid_.lo[0];
     const double bottomArea = D == 2 ? width*dpm::virtualDepth(dp) : width*(grid_.hi[1] - grid_.lo[1]);
     buoyantWeightPerArea_ = weight/bottomArea;
+    bottomArea_ = bottomArea;
     start_ = dpm::RunStart{sim_->energies(), 0.0, sim_->time()};
     {
         dpm::computeVoidFraction(grid_, sim_->particles().r, sim_->particles().radius, vf_);
@@ -264,13 +291,18 @@ phaseOf<D>::phaseOf(const fvMesh& mesh, const IOdictionary& props, const vector&
     Info<< "Particles: " << label(p.size()) << ", gas density " << gas.density << " kg/m3"
         << ", u_mf (Ergun force balance) = " << uMf_ << " m/s, terminal velocity "
         << uTerminal_ << " m/s"
-        << ", inlet superficial velocity " << superficial_ << " m/s" << nl
+        << ", inlet superficial velocity " << superficialVelocity() << " m/s" << nl
         << "Buoyant weight per area: " << buoyantWeightPerArea_ << " Pa" << endl;
     mkDir(mesh.time().globalPath()/"postProcessing");
     dpFile_ = std::make_unique<OFstream>(mesh.time().globalPath()/"postProcessing"/"bedPressureDrop.dat");
-    *dpFile_ << "# time pressureDrop runningMean runningStd" << endl;
+    *dpFile_ << "# time pressureDrop runningMean runningStd superficialVelocity" << endl;
     exchangeFile_ = std::make_unique<OFstream>(mesh.time().globalPath()/"postProcessing"/"momentumExchange.dat");
     *exchangeFile_ << "# time gasLoss(x y[ z]) particleGain(x y[ z]) relativeDifference" << endl;
+    forceFile_ = std::make_unique<OFstream>(mesh.time().globalPath()/"postProcessing"/"particleForceBalance.dat");
+    *forceFile_ << "# time";
+    for (const std::string& name : sim_->forceNames()) *forceFile_ << ' ' << name.c_str();
+    *forceFile_ << " floor lid sideWalls momentumRate residual cellPressureForce pressureDropForce"
+                << " (N, vertical components, means over the step)" << endl;
 }
 
 template<int D>
@@ -342,7 +374,6 @@ void phaseOf<D>::readCoupling(const dictionary& dict)
             inflows_.push_back(readInflow(e.dict()));
         }
     }
-    superficial_ = inflows_.empty() ? 0.0 : inflows_[0].superficial;
 }
 
 //- An inflow patch: the distributor or a jet nozzle, each with its own velocity.
@@ -358,7 +389,9 @@ typename phaseOf<D>::Inflow phaseOf<D>::readInflow(const dictionary& in) const
             << "give either superficialVelocity (m/s) or uMfMultiple (times u_mf) in " << in.name()
             << exit(FatalIOError);
     }
-    f.superficial = in.found("uMfMultiple") ? in.get<scalar>("uMfMultiple")*uMf_ : in.get<scalar>("superficialVelocity");
+    const word key = in.found("uMfMultiple") ? "uMfMultiple" : "superficialVelocity";
+    f.superficial.reset(Function1<scalar>::New(key, in).ptr());
+    f.scale = key == "uMfMultiple" ? uMf_ : 1.0;
     f.fixedEps = in.getOrDefault<scalar>("fixedVoidFraction", -1);
     if (f.fixedEps > 1)
     {
@@ -457,7 +490,7 @@ void phaseOf<D>::setInletVelocity(const volScalarField& alpha, volVectorField& U
         forAll(Ub, i)
         {
             const scalar eps = f.fixedEps > 0 ? f.fixedEps : alpha[cells[i]];
-            Ub[i] = -n[i]*f.superficial/eps;
+            Ub[i] = -n[i]*f.at(mesh_.time().value())/eps;
         }
     }
 }
@@ -472,7 +505,13 @@ void phaseOf<D>::evolve(const volVectorField& U, const volScalarField& p)
     const volVectorField gradP(fvc::grad(p));
     const double* u = &U.primitiveField()[0][0];
     const double* gp = &gradP.primitiveField()[0][0];
-    for (int d = 0; d < D; ++d) gasForce_->a[d].assign(n, 0.0);
+    cellPressureForce_ = 0;
+    for (int c = 0; c < grid_.nCells(); ++c) cellPressureForce_ -= cellVolume_*(1.0 - vf_.eps[c])*gp[3*c + D - 1];
+    for (int d = 0; d < D; ++d)
+    {
+        dragForce_->a[d].assign(n, 0.0);
+        pressureForce_->a[d].assign(n, 0.0);
+    }
     gasLoss_ = {};
     particleGain_ = {};
     // What the gas loses, sum over cells of V (K u - K Up), equals what the particles
@@ -487,7 +526,8 @@ void phaseOf<D>::evolve(const volVectorField& U, const volScalarField& p)
             const double drag = Kp_[i]*(ui - part.v[d][i]);
             particleGain_[d] += drag;
             for (int k = 0; k < st.size; ++k) gasLoss_[d] += st.weight[k]*Kp_[i]*(u[3*st.cell[k] + d] - part.v[d][i]);
-            gasForce_->a[d][i] = (drag - Vp*st.interpolate(gp, 3, d))*part.invMass[i];
+            dragForce_->a[d][i] = drag*part.invMass[i];
+            pressureForce_->a[d][i] = -Vp*st.interpolate(gp, 3, d)*part.invMass[i];
         }
     }
     double mag2 = 0, diff2 = 0;
@@ -522,6 +562,7 @@ void phaseOf<D>::evolve(const volVectorField& U, const volScalarField& p)
     Info<< "Particles: " << label(sim_->stats().collisions() - before) << " collisions this step, "
         << label(sim_->stats().collisions()) << " in all" << endl;
     dp_ = bedPressureDrop(p);
+    writeForceBalance();
     if (mesh_.time().value() > statisticsStart_ + 0.5*settings_.deltaT)
     {
         dpSum_ += dp_;
@@ -542,6 +583,29 @@ double phaseOf<D>::bedPressureDrop(const volScalarField& p) const
     return patchMean(inletPatch_) - patchMean(outletPatch_);
 }
 
+//- Vertical forces on the particles over the last step; the statistics window's
+//  start is remembered for the time-averaged balance in summary.json.
+template<int D>
+void phaseOf<D>::writeForceBalance()
+{
+    const dpm::MomentumSnapshot now = dpm::momentumSnapshot(*sim_);
+    const dpm::ForceBalance b = dpm::meanForces(lastSnapshot_, now);
+    lastSnapshot_ = now;
+    if (!statisticsStarted_ && mesh_.time().value() + 0.5*settings_.deltaT >= statisticsStart_)
+    {
+        statisticsSnapshot_ = now;
+        statisticsStarted_ = true;
+    }
+    const int up = D - 1;
+    *forceFile_ << mesh_.time().value();
+    for (const auto& f : b.forces) *forceFile_ << ' ' << f.second[up];
+    double sides = 0;
+    for (int d = 0; d < up; ++d) sides += b.wallsNormalTo(d)[up];
+    *forceFile_ << ' ' << b.walls[2*up][up] << ' ' << b.walls[2*up + 1][up] << ' ' << sides
+                << ' ' << b.momentumRate[up] << ' ' << b.residual[up] << ' ' << cellPressureForce_
+                << ' ' << dp_*bottomArea_ << endl;
+}
+
 template<int D>
 void phaseOf<D>::write()
 {
@@ -557,7 +621,8 @@ void phaseOf<D>::write()
     }
     const double mean = dpSum_/std::max(nDp_, 1L);
     const double var = std::max(dpSum2_/std::max(nDp_, 1L) - mean*mean, 0.0);
-    *dpFile_ << mesh_.time().value() << ' ' << dp_ << ' ' << mean << ' ' << std::sqrt(var) << endl;
+    *dpFile_ << mesh_.time().value() << ' ' << dp_ << ' ' << mean << ' ' << std::sqrt(var)
+             << ' ' << superficialVelocity() << endl;
     *exchangeFile_ << mesh_.time().value();
     for (int d = 0; d < D; ++d) *exchangeFile_ << ' ' << gasLoss_[d];
     for (int d = 0; d < D; ++d) *exchangeFile_ << ' ' << particleGain_[d];
@@ -610,7 +675,7 @@ void phaseOf<D>::writeSummary() const
     s.add("terminalVelocity", uTerminal_);
     s.add("initialBedVoidFraction", bedVoidFraction_);
     s.add("uMfAtInitialBedVoidFraction", uMfBed_);
-    s.add("superficialVelocity", superficial_);
+    s.add("superficialVelocity", superficialVelocity());
     for (const Inflow& f : inflows_)
     {
         // superficial volume flow through the patch, sum of eps U.S over its faces
@@ -631,6 +696,20 @@ void phaseOf<D>::writeSummary() const
     s.add("buoyantWeightPerArea", buoyantWeightPerArea_);
     s.add("pressureDropToWeightRatio", buoyantWeightPerArea_ > 0 ? mean/buoyantWeightPerArea_ : 0.0);
     s.add("maxMomentumExchangeRelativeError", maxExchangeError_);
+    if (statisticsStarted_ && sim_->time() > statisticsSnapshot_.time)
+    {
+        // where the particles' weight goes over the statistics window (vertical, N)
+        const dpm::ForceBalance b = dpm::meanForces(statisticsSnapshot_, dpm::momentumSnapshot(*sim_));
+        const int up = D - 1;
+        for (const auto& f : b.forces) s.add("meanForce_" + f.first, f.second[up]);
+        double sides = 0;
+        for (int d = 0; d < up; ++d) sides += b.wallsNormalTo(d)[up];
+        s.add("meanForce_floor", b.walls[2*up][up]);
+        s.add("meanForce_lid", b.walls[2*up + 1][up]);
+        s.add("meanForce_sideWalls", sides);
+        s.add("meanMomentumRate", b.momentumRate[up]);
+        s.add("forceBalanceResidual", b.residual[up]);
+    }
     const auto& part = sim_->particles();
     const char* axis[] = {"X", "Y", "Z"};
     for (int d = 0; d < D; ++d)

@@ -32,7 +32,11 @@
             phi = phiHbyA - pEqn.flux()/alphaf;
             alphaPhi = alphaf*phi;
             p.relax();
-            U = HbyA + rAU*fvc::reconstruct((phiForces - pEqn.flux()/alphaf)/rAUf);
+            // Cell velocity from the superficial fluxes that satisfy continuity, as
+            // twoPhaseEulerFoam's faceMomentum does: HbyA + rAU*reconstruct(...) with
+            // rAUf interpolated across a dense/dilute interface gives the dense cell
+            // about half its gas velocity, and its particles half their drag.
+            U = fvc::reconstruct(alphaPhi)/alpha;
             U.correctBoundaryConditions();
         }
     }

@@ -53,13 +53,13 @@ struct Expected
 const std::map<std::string, Expected>& expectations()
 {
     static const std::map<std::string, Expected> e{
-        {"ergunWenYu",     {{0.8}, true, true, true}},     // Ergun/Wen-Yu switch, eqs. 2.35-2.36
-        {"wenYu",          {{}, true, true, true}},
-        {"diFelice",       {{}, true, true, true}},
-        {"happel",         {{}, true, true, true}},
-        {"modifiedHappel", {{}, true, true, false}},   // eq. 4.7: eps^2 f rises for eps 0.36-0.55
-        {"kochHill",       {{0.6}, false, false, true}},   // F0 branches at phi = 0.4; own dilute fit
-        {"beetstra",       {{}, false, false, true}},      // own dilute fit (Stokes as Re -> 0)
+        {"ErgunWenYu",     {{0.8}, true, true, true}},     // Ergun/Wen-Yu switch, eqs. 2.35-2.36
+        {"WenYu",          {{}, true, true, true}},
+        {"DiFelice",       {{}, true, true, true}},
+        {"Happel",         {{}, true, true, true}},
+        {"ModifiedHappel", {{}, true, true, false}},   // eq. 4.7: eps^2 f rises for eps 0.36-0.55
+        {"KochHill",       {{0.6}, false, false, true}},   // F0 branches at phi = 0.4; own dilute fit
+        {"Beetstra",       {{}, false, false, true}},      // own dilute fit (Stokes as Re -> 0)
     };
     return e;
 }
@@ -102,8 +102,8 @@ bool near(double x, const std::vector<double>& xs, double tol)
 TEST(DragRegistry, ListsEveryLawOnceAndBuildsItByName)
 {
     const std::vector<std::string> names = dragLawNames();
-    const std::vector<std::string> expected{"ergunWenYu", "wenYu", "diFelice", "happel",
-                                            "modifiedHappel", "kochHill", "beetstra"};
+    const std::vector<std::string> expected{"ErgunWenYu", "WenYu", "DiFelice", "Happel",
+                                            "ModifiedHappel", "KochHill", "Beetstra"};
     EXPECT_EQ(names, expected);
     for (const auto& entry : dragLawTable())
     {
@@ -134,7 +134,7 @@ TEST(DragRegistry, UnknownCoefficientListsTheValidOnes)
 {
     try
     {
-        makeDragLaw("wenYu", {{"exponent", 3.0}});
+        makeDragLaw("WenYu", {{"exponent", 3.0}});
         FAIL() << "no error for an unknown coefficient";
     }
     catch (const Error& e)
@@ -144,34 +144,34 @@ TEST(DragRegistry, UnknownCoefficientListsTheValidOnes)
         EXPECT_NE(msg.find("n"), std::string::npos) << msg;
         EXPECT_NE(msg.find("alpha"), std::string::npos) << msg;
     }
-    EXPECT_THROW(makeDragLaw("happel", {{"n", 1.0}}), Error);
-    EXPECT_THROW(makeDragLaw("beetstra", {{"n", 1.0}}), Error);
+    EXPECT_THROW(makeDragLaw("Happel", {{"n", 1.0}}), Error);
+    EXPECT_THROW(makeDragLaw("Beetstra", {{"n", 1.0}}), Error);
 }
 
 TEST(DragRegistry, CoefficientsAreReadAndChecked)
 {
     // Keywords reach the settings.
-    auto wy = makeDragLaw("wenYu", {{"n", 0.0}});
+    auto wy = makeDragLaw("WenYu", {{"n", 0.0}});
     EXPECT_EQ(dynamic_cast<const WenYuDrag&>(*wy).settings().n, 0.0);
-    auto wyAlpha = makeDragLaw("wenYu", {{"alpha", 4.7}});   // eq. 4.2: n = alpha - 2
+    auto wyAlpha = makeDragLaw("WenYu", {{"alpha", 4.7}});   // eq. 4.2: n = alpha - 2
     EXPECT_NEAR(dynamic_cast<const WenYuDrag&>(*wyAlpha).settings().n, 2.7, 1e-15);
-    auto ewy = makeDragLaw("ergunWenYu", {{"switchVoidage", 0.75}, {"n", 2.7}});
+    auto ewy = makeDragLaw("ErgunWenYu", {{"switchVoidage", 0.75}, {"n", 2.7}});
     EXPECT_EQ(dynamic_cast<const ErgunWenYuDrag&>(*ewy).settings().switchVoidage, 0.75);
-    auto kh = makeDragLaw("kochHill", {{"switchReynolds", 20.0}});
+    auto kh = makeDragLaw("KochHill", {{"switchReynolds", 20.0}});
     EXPECT_EQ(dynamic_cast<const KochHillDrag&>(*kh).settings().switchReynolds, 20.0);
     // Out of range, non-finite or contradictory.
-    EXPECT_THROW(makeDragLaw("wenYu", {{"n", 2.7}, {"alpha", 4.7}}), Error);
-    EXPECT_THROW(makeDragLaw("wenYu", {{"n", std::nan("")}}), Error);
-    EXPECT_THROW(makeDragLaw("ergunWenYu", {{"switchVoidage", 1.0}}), Error);
-    EXPECT_THROW(makeDragLaw("ergunWenYu", {{"switchVoidage", 0.0}}), Error);
-    EXPECT_THROW(makeDragLaw("diFelice", {{"alphaDip", -0.1}}), Error);
-    EXPECT_THROW(makeDragLaw("kochHill", {{"switchReynolds", -1.0}}), Error);
+    EXPECT_THROW(makeDragLaw("WenYu", {{"n", 2.7}, {"alpha", 4.7}}), Error);
+    EXPECT_THROW(makeDragLaw("WenYu", {{"n", std::nan("")}}), Error);
+    EXPECT_THROW(makeDragLaw("ErgunWenYu", {{"switchVoidage", 1.0}}), Error);
+    EXPECT_THROW(makeDragLaw("ErgunWenYu", {{"switchVoidage", 0.0}}), Error);
+    EXPECT_THROW(makeDragLaw("DiFelice", {{"alphaDip", -0.1}}), Error);
+    EXPECT_THROW(makeDragLaw("KochHill", {{"switchReynolds", -1.0}}), Error);
     EXPECT_THROW(WenYuDrag(WenYuSettings{INFINITY}), Error);
 }
 
 TEST(DragRegistry, BadStateIsAnErrorNamingLawAndValue)
 {
-    auto law = makeDragLaw("ergunWenYu");
+    auto law = makeDragLaw("ErgunWenYu");
     try
     {
         law->beta(state(1.2, 0.5));
@@ -180,7 +180,7 @@ TEST(DragRegistry, BadStateIsAnErrorNamingLawAndValue)
     catch (const Error& e)
     {
         const std::string msg = e.what();
-        EXPECT_NE(msg.find("ergunWenYu"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("ErgunWenYu"), std::string::npos) << msg;
         EXPECT_NE(msg.find("1.2"), std::string::npos) << msg;
         EXPECT_NE(msg.find("(0, 1]"), std::string::npos) << msg;
     }
@@ -293,7 +293,7 @@ TEST_P(DragInvariants, ContinuousInSlipExceptSchillerNaumannJump)
         auto lnq = [&](double slip) { return std::log(law->forceCoefficient(state(eps, slip))); };
         const auto jumps = discontinuities(lnq, grid, 0.0);
         std::vector<double> known;
-        const bool usesSN = expected.schillerNaumannCd && !(GetParam() == "ergunWenYu" && eps < 0.8);
+        const bool usesSN = expected.schillerNaumannCd && !(GetParam() == "ErgunWenYu" && eps < 0.8);
         if (usesSN) known.push_back(1000.0*muG/(eps*rho1*dp));   // slip at Re_p = 1000
         for (double x : jumps)
             EXPECT_TRUE(near(x, known, 1e-9)) << GetParam() << " jumps at slip " << x << " (eps " << eps << ")";
@@ -356,7 +356,7 @@ INSTANTIATE_TEST_SUITE_P(AllLaws, DragInvariants, ::testing::ValuesIn(dragLawNam
 // Eq. 2.35 for eps < 0.8, eq. 2.36 for eps >= 0.8 (the thesis: "eps >= 0.80").
 TEST(ErgunWenYu, SwitchesAtPointEight)
 {
-    auto law = makeDragLaw("ergunWenYu");
+    auto law = makeDragLaw("ErgunWenYu");
     const double below = std::nextafter(0.8, 0.0);
     for (double slip : {0.0, 0.2, 1.0})
     {
@@ -369,7 +369,7 @@ TEST(ErgunWenYu, SwitchesAtPointEight)
     EXPECT_NEAR(law->beta(state(below, 1.0)), 585.930, 1e-3);
     EXPECT_NEAR(law->beta(state(0.8, 1.0)), 415.952, 1e-3);
     // Its dilute branch is wenYu with n = 2.65.
-    auto wy = makeDragLaw("wenYu", {{"n", 2.65}});
+    auto wy = makeDragLaw("WenYu", {{"n", 2.65}});
     for (double eps : {0.8, 0.9, 0.999})
         EXPECT_DOUBLE_EQ(law->beta(state(eps, 0.7)), wy->beta(state(eps, 0.7)));
 }
@@ -384,7 +384,7 @@ TEST(ErgunWenYu, SwitchesAtPointEight)
 
 TEST(DragValues, ErgunWenYu)
 {
-    auto law = makeDragLaw("ergunWenYu");
+    auto law = makeDragLaw("ErgunWenYu");
     // A (Ergun): 150*0.35^2/0.65*mu/d^2 + 1.75*0.35*rho/d*0.5 = 946.533836868502
     EXPECT_NEAR(law->beta(state(0.65, 0.5)), 946.533836868502, 1e-12*946.5);
     // B (Wen-Yu): 0.75*1.32056043753*0.9*0.1/d*rho*1.2*0.9^-2.65 = 176.177030601791
@@ -393,7 +393,7 @@ TEST(DragValues, ErgunWenYu)
 
 TEST(DragValues, WenYu)
 {
-    auto law = makeDragLaw("wenYu");   // n = 2.7
+    auto law = makeDragLaw("WenYu");   // n = 2.7
     // A: 0.75*2.58863971971*0.65*0.35/d*rho*0.5*0.65^-2.7 = 880.37327659249
     EXPECT_NEAR(law->beta(state(0.65, 0.5)), 880.37327659249, 1e-12*880.4);
     // B: 0.75*1.32056043753*0.9*0.1/d*rho*1.2*0.9^-2.7 = 177.107584680727
@@ -404,7 +404,7 @@ TEST(DragValues, WenYu)
 
 TEST(DragValues, DiFelice)
 {
-    auto law = makeDragLaw("diFelice");
+    auto law = makeDragLaw("DiFelice");
     // A: alpha = 4.7 - 0.65 exp(-(1.5 - log10 20.2578)^2/2) = 4.06204418891616,
     //    beta = 0.75 Cd 0.65*0.35/d rho 0.5 * 0.65^(2 - alpha) = 668.827066263637
     EXPECT_NEAR(dynamic_cast<const DiFeliceDrag&>(*law).alpha(20.257783039587), 4.06204418891616, 1e-13);
@@ -417,7 +417,7 @@ TEST(DragValues, DiFelice)
 
 TEST(DragValues, Happel)
 {
-    auto law = makeDragLaw("happel");
+    auto law = makeDragLaw("Happel");
     // A: gamma = 0.35^(1/3); f = (3 + 2 g^5)/(3 - 4.5 g + 4.5 g^5 - 3*0.35^2) = 13.7519965074673,
     //    beta = 0.75 Cd 0.65*0.35/d rho 0.5 * 0.65^2 f = 1598.54689342203
     EXPECT_NEAR(HappelDrag::voidageFunction(0.65), 13.7519965074673, 1e-12*13.75);
@@ -429,7 +429,7 @@ TEST(DragValues, Happel)
 
 TEST(DragValues, ModifiedHappel)
 {
-    auto law = makeDragLaw("modifiedHappel");
+    auto law = makeDragLaw("ModifiedHappel");
     // A: f = (3 + 25*0.35^1.5)/(3 - 4.5*0.35^0.5 + 4.5*0.35^1.5 - 3*0.35^2) = 9.0644643360244,
     //    beta = 0.75 Cd 0.65*0.35/d rho 0.5 * 0.65^2 f = 1053.66310244615
     EXPECT_NEAR(ModifiedHappelDrag::voidageFunction(0.65), 9.0644643360244, 1e-12*9.06);
@@ -438,14 +438,14 @@ TEST(DragValues, ModifiedHappel)
     EXPECT_NEAR(law->beta(state(0.45, 0.3, rho21)), 5592.62330852543, 1e-12*5592.6);
     EXPECT_EQ(ModifiedHappelDrag::voidageFunction(1.0), 1.0);
     // Less sensitive to voidage than Wen-Yu (section 4.3.2): less drag when dense, more when dilute.
-    auto wy = makeDragLaw("wenYu");
+    auto wy = makeDragLaw("WenYu");
     EXPECT_LT(law->beta(state(0.45, 0.3)), wy->beta(state(0.45, 0.3)));
     EXPECT_GT(law->beta(state(0.9, 0.3)), wy->beta(state(0.9, 0.3)));
 }
 
 TEST(DragValues, KochHill)
 {
-    auto law = makeDragLaw("kochHill");
+    auto law = makeDragLaw("KochHill");
     // A: phi = 0.35, Re = Re_p/2 = 10.1288915198;
     //    F0 = (1 + 3 sqrt(0.175) + 135/64*0.35 ln 0.35 + 16.14*0.35)/(1 + 0.681*0.35 - 8.48*0.35^2
     //         + 8.16*0.35^3) = 12.9756030094985, F1 = 0.110 + 5.1e-4 e^(4.06) = 0.139566898650269,
@@ -481,7 +481,7 @@ TEST(DragValues, KochHillSwitchAtTwenty)
 
 TEST(DragValues, Beetstra)
 {
-    auto law = makeDragLaw("beetstra");
+    auto law = makeDragLaw("Beetstra");
     // A: phi = 0.35, Re = 20.2577830396:
     //    F = 10*0.35/0.65^2 + 0.65^2 (1 + 1.5 sqrt 0.35)
     //      + 0.413 Re/(24*0.65^2) (1/0.65 + 3*0.35*0.65 + 8.4 Re^-0.343)/(1 + 10^1.05 Re^-1.2)
@@ -502,7 +502,7 @@ TEST(DragValues, Beetstra)
 //     Vp beta/(1-eps) |u-v| / eps = Cd(Re_p) pi/8 d^2 rho |u-v|^2.
 TEST(WenYu, ZeroExponentIsNoGroupEffect)
 {
-    auto law = makeDragLaw("wenYu", {{"n", 0.0}});
+    auto law = makeDragLaw("WenYu", {{"n", 0.0}});
     for (double eps : {0.4, 0.6, 0.8, 0.95, 1.0})
         for (double slip : {0.05, 0.5, 2.0})
         {
@@ -516,11 +516,11 @@ TEST(WenYu, ZeroExponentIsNoGroupEffect)
 // Other exponents scale the n = 0 drag by eps^-n; alpha of eq. 4.2 is n + 2.
 TEST(WenYu, ExponentScalesByVoidagePower)
 {
-    auto n0 = makeDragLaw("wenYu", {{"n", 0.0}});
+    auto n0 = makeDragLaw("WenYu", {{"n", 0.0}});
     for (double n : {-2.0, 2.7, 6.0})
     {
-        auto law = makeDragLaw("wenYu", {{"n", n}});
-        auto viaAlpha = makeDragLaw("wenYu", {{"alpha", n + 2.0}});
+        auto law = makeDragLaw("WenYu", {{"n", n}});
+        auto viaAlpha = makeDragLaw("WenYu", {{"alpha", n + 2.0}});
         for (double eps : {0.4, 0.7, 0.95})
         {
             const DragState s = state(eps, 0.4);

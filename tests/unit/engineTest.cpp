@@ -7,22 +7,6 @@
 using namespace dpm;
 using namespace dpmTest;
 
-namespace {
-
-Settings box2D(double L, double H)
-{
-    Settings s;
-    s.domain.dimension = 2;
-    s.domain.hi = {L, H, 0};
-    s.species[0] = {"glass", 0.5e-3, 2500};
-    s.neighbourList.skin = 0.5e-3;
-    s.minco = 0;
-    s.deltaT = 1e-3;
-    return s;
-}
-
-} // namespace
-
 // Two disks approaching head-on collide exactly at t = (d - sigma)/u (eq. 2.31) and
 // then fly apart; checked through the positions after the step.
 TEST(Engine, TwoParticleCollisionTime)

@@ -29,6 +29,19 @@ inline dpm::Settings periodicGas(int D, long N, double phi, double d, double e, 
     return s;
 }
 
+//- Closed 2-D box L x H with walls, 1 mm glass disks, no gravity yet.
+inline dpm::Settings box2D(double L, double H)
+{
+    dpm::Settings s;
+    s.domain.dimension = 2;
+    s.domain.hi = {L, H, 0};
+    s.species[0] = {"glass", 0.5e-3, 2500};
+    s.neighbourList.skin = 0.5e-3;
+    s.minco = 0;
+    s.deltaT = 1e-3;
+    return s;
+}
+
 template<int D>
 dpm::Simulation<D> makeSimulation(const dpm::Settings& s, const dpm::InitialFill& fill)
 {

@@ -1,5 +1,6 @@
 // Counters and accumulated dissipation of the event engine.
 #pragma once
+#include <array>
 #include <cstdint>
 
 namespace dpm {
@@ -25,6 +26,9 @@ struct EngineStats
     double listSeconds = 0;              // wall time in list builds
     double eventSeconds = 0;             // wall time processing events
     Dissipation dissipation;
+    //- Momentum the walls gave the particles, per wall (2 d: low side of
+    //  direction d, 2 d + 1: high side) and component.
+    std::array<std::array<double, 3>, 6> wallImpulse{};
     std::int64_t collisions() const { return particleCollisions + wallCollisions; }
 };
 

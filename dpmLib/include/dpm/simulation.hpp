@@ -7,6 +7,7 @@
 #include "dpm/settings.hpp"
 
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace dpm {
@@ -39,6 +40,10 @@ public:
     EventEngine<D>& engine() { return *engine_; }
     //- Work done by external forces so far.
     double externalWork() const { return externalWork_; }
+    //- Work and momentum each external force gave the particles so far, by name.
+    const KickResult& forceTotals(const std::string& name) const;
+    //- Names of the external forces, in the order they are applied.
+    std::vector<std::string> forceNames() const;
     EnergySnapshot energies() const;
     //- Add a force applied with the others at the start of every step; returns it.
     ExternalForce<D>& addForce(std::unique_ptr<ExternalForce<D>> force);
@@ -48,6 +53,7 @@ private:
     ParticleStore<D> p_;
     std::unique_ptr<EventEngine<D>> engine_;
     std::vector<std::unique_ptr<ExternalForce<D>>> forces_;
+    std::vector<KickResult> forceTotals_;
     double time_, startTime_;
     long steps_ = 0;
     double externalWork_ = 0;

@@ -6,7 +6,7 @@ namespace dpm {
 
 std::unique_ptr<DragLaw> BeetstraDrag::create(const DragCoefficients& coeffs)
 {
-    checkCoefficientNames("beetstra", coeffs, {});
+    checkCoefficientNames("Beetstra", coeffs, {});
     return std::make_unique<BeetstraDrag>();
 }
 

@@ -11,16 +11,16 @@ DiFeliceDrag::DiFeliceDrag(const DiFeliceSettings& settings) : settings_(setting
 {
     std::ostringstream os;
     if (!std::isfinite(settings.alpha0))
-        os << "drag law diFelice: alpha0 = " << settings.alpha0 << " must be a finite number (Table 4.1: 4.7)";
+        os << "drag law DiFelice: alpha0 = " << settings.alpha0 << " must be a finite number (Table 4.1: 4.7)";
     else if (!(settings.alphaDip >= 0.0 && std::isfinite(settings.alphaDip)))
-        os << "drag law diFelice: alphaDip = " << settings.alphaDip
+        os << "drag law DiFelice: alphaDip = " << settings.alphaDip
            << " is outside its range [0, inf) (Table 4.1: 0.65)";
     if (!os.str().empty()) throw Error(os.str());
 }
 
 std::unique_ptr<DragLaw> DiFeliceDrag::create(const DragCoefficients& coeffs)
 {
-    checkCoefficientNames("diFelice", coeffs, {"alpha0", "alphaDip"});
+    checkCoefficientNames("DiFelice", coeffs, {"alpha0", "alphaDip"});
     DiFeliceSettings s;
     s.alpha0 = coefficientOr(coeffs, "alpha0", s.alpha0);
     s.alphaDip = coefficientOr(coeffs, "alphaDip", s.alphaDip);

@@ -19,18 +19,18 @@ namespace dpm {
 const std::vector<DragLawEntry>& dragLawTable()
 {
     static const std::vector<DragLawEntry> table{
-        {"ergunWenYu", "Ergun (eps < 0.8) / Wen-Yu eps^-2.65 (eps >= 0.8), eqs. 2.35-2.38",
+        {"ErgunWenYu", "Ergun (eps < 0.8) / Wen-Yu eps^-2.65 (eps >= 0.8), eqs. 2.35-2.38",
          &ErgunWenYuDrag::create},
-        {"wenYu", "Wen-Yu with a free voidage exponent n (eq. 6.4; alpha = n + 2 of eq. 4.2)",
+        {"WenYu", "Wen-Yu with a free voidage exponent n (eq. 6.4; alpha = n + 2 of eq. 4.2)",
          &WenYuDrag::create},
-        {"diFelice", "Di Felice (1994): Re-dependent voidage exponent (Table 4.1)",
+        {"DiFelice", "Di Felice (1994): Re-dependent voidage exponent (Table 4.1)",
          &DiFeliceDrag::create},
-        {"happel", "Happel (1958) cell model (Table 4.1)", &HappelDrag::create},
-        {"modifiedHappel", "modified Happel, less sensitive to voidage (eq. 4.7)",
+        {"Happel", "Happel (1958) cell model (Table 4.1)", &HappelDrag::create},
+        {"ModifiedHappel", "modified Happel, less sensitive to voidage (eq. 4.7)",
          &ModifiedHappelDrag::create},
-        {"kochHill", "Koch and Hill (2001) Lattice-Boltzmann drag (Table 4.1)",
+        {"KochHill", "Koch and Hill (2001) Lattice-Boltzmann drag (Table 4.1)",
          &KochHillDrag::create},
-        {"beetstra", "Beetstra, van der Hoef and Kuipers (2007) Lattice-Boltzmann drag",
+        {"Beetstra", "Beetstra, van der Hoef and Kuipers (2007) Lattice-Boltzmann drag",
          &BeetstraDrag::create},
     };
     return table;

@@ -11,16 +11,16 @@ ErgunWenYuDrag::ErgunWenYuDrag(const ErgunWenYuSettings& settings) : settings_(s
 {
     std::ostringstream os;
     if (!(settings.switchVoidage > 0.0 && settings.switchVoidage < 1.0))
-        os << "drag law ergunWenYu: switchVoidage = " << settings.switchVoidage
+        os << "drag law ErgunWenYu: switchVoidage = " << settings.switchVoidage
            << " is outside its range (0, 1) (the thesis uses 0.8)";
     else if (!std::isfinite(settings.n))
-        os << "drag law ergunWenYu: n = " << settings.n << " must be a finite number (eq. 2.36: 2.65)";
+        os << "drag law ErgunWenYu: n = " << settings.n << " must be a finite number (eq. 2.36: 2.65)";
     if (!os.str().empty()) throw Error(os.str());
 }
 
 std::unique_ptr<DragLaw> ErgunWenYuDrag::create(const DragCoefficients& coeffs)
 {
-    checkCoefficientNames("ergunWenYu", coeffs, {"switchVoidage", "n"});
+    checkCoefficientNames("ErgunWenYu", coeffs, {"switchVoidage", "n"});
     ErgunWenYuSettings s;
     s.switchVoidage = coefficientOr(coeffs, "switchVoidage", s.switchVoidage);
     s.n = coefficientOr(coeffs, "n", s.n);

@@ -6,7 +6,7 @@ namespace dpm {
 
 std::unique_ptr<DragLaw> HappelDrag::create(const DragCoefficients& coeffs)
 {
-    checkCoefficientNames("happel", coeffs, {});
+    checkCoefficientNames("Happel", coeffs, {});
     return std::make_unique<HappelDrag>();
 }
 

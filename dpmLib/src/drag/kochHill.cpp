@@ -12,7 +12,7 @@ KochHillDrag::KochHillDrag(const KochHillSettings& settings) : settings_(setting
     if (!(settings.switchReynolds >= 0.0 && std::isfinite(settings.switchReynolds)))
     {
         std::ostringstream os;
-        os << "drag law kochHill: switchReynolds = " << settings.switchReynolds
+        os << "drag law KochHill: switchReynolds = " << settings.switchReynolds
            << " is outside its range [0, inf) (0: where the branches meet; Table 4.1: 20)";
         throw Error(os.str());
     }
@@ -20,7 +20,7 @@ KochHillDrag::KochHillDrag(const KochHillSettings& settings) : settings_(setting
 
 std::unique_ptr<DragLaw> KochHillDrag::create(const DragCoefficients& coeffs)
 {
-    checkCoefficientNames("kochHill", coeffs, {"switchReynolds"});
+    checkCoefficientNames("KochHill", coeffs, {"switchReynolds"});
     KochHillSettings s;
     s.switchReynolds = coefficientOr(coeffs, "switchReynolds", s.switchReynolds);
     return std::make_unique<KochHillDrag>(s);

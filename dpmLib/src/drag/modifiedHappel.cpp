@@ -6,7 +6,7 @@ namespace dpm {
 
 std::unique_ptr<DragLaw> ModifiedHappelDrag::create(const DragCoefficients& coeffs)
 {
-    checkCoefficientNames("modifiedHappel", coeffs, {});
+    checkCoefficientNames("ModifiedHappel", coeffs, {});
     return std::make_unique<ModifiedHappelDrag>();
 }
 

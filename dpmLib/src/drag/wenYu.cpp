@@ -12,16 +12,16 @@ WenYuDrag::WenYuDrag(const WenYuSettings& settings) : settings_(settings)
     if (!std::isfinite(settings.n))
     {
         std::ostringstream os;
-        os << "drag law wenYu: n = " << settings.n << " must be a finite number (eq. 6.4; 0: no group effect)";
+        os << "drag law WenYu: n = " << settings.n << " must be a finite number (eq. 6.4; 0: no group effect)";
         throw Error(os.str());
     }
 }
 
 std::unique_ptr<DragLaw> WenYuDrag::create(const DragCoefficients& coeffs)
 {
-    checkCoefficientNames("wenYu", coeffs, {"n", "alpha"});
+    checkCoefficientNames("WenYu", coeffs, {"n", "alpha"});
     if (coeffs.count("n") && coeffs.count("alpha"))
-        throw Error("drag law wenYu: give the voidage exponent as n (eq. 6.4) or as alpha "
+        throw Error("drag law WenYu: give the voidage exponent as n (eq. 6.4) or as alpha "
                     "(eq. 4.2, alpha = n + 2), not both");
     WenYuSettings s;
     if (coeffs.count("alpha")) s.n = coeffs.at("alpha") - 2.0;

@@ -27,7 +27,7 @@ class BeetstraDrag final : public DragLaw
 {
 public:
     static std::unique_ptr<DragLaw> create(const DragCoefficients& coeffs);
-    std::string name() const override { return "beetstra"; }
+    std::string name() const override { return "Beetstra"; }
     double betaOverSolidsFraction(const DragState& s) const override;
     //- The dimensionless drag F(phi, Re) with the superficial Re.
     static double normalisedForce(double phi, double Re);

@@ -28,7 +28,7 @@ class DiFeliceDrag final : public DragLaw
 public:
     explicit DiFeliceDrag(const DiFeliceSettings& settings = {});
     static std::unique_ptr<DragLaw> create(const DragCoefficients& coeffs);
-    std::string name() const override { return "diFelice"; }
+    std::string name() const override { return "DiFelice"; }
     double betaOverSolidsFraction(const DragState& s) const override;
     //- The exponent alpha at particle Reynolds number Re_p.
     double alpha(double Re) const;

@@ -24,7 +24,7 @@ class ErgunWenYuDrag final : public DragLaw
 public:
     explicit ErgunWenYuDrag(const ErgunWenYuSettings& settings = {});
     static std::unique_ptr<DragLaw> create(const DragCoefficients& coeffs);
-    std::string name() const override { return "ergunWenYu"; }
+    std::string name() const override { return "ErgunWenYu"; }
     double betaOverSolidsFraction(const DragState& s) const override;
     const ErgunWenYuSettings& settings() const { return settings_; }
 

@@ -19,7 +19,7 @@ class HappelDrag final : public DragLaw
 {
 public:
     static std::unique_ptr<DragLaw> create(const DragCoefficients& coeffs);
-    std::string name() const override { return "happel"; }
+    std::string name() const override { return "Happel"; }
     double betaOverSolidsFraction(const DragState& s) const override;
     //- Happel's voidage function f(eps).
     static double voidageFunction(double eps);

@@ -37,7 +37,7 @@ class KochHillDrag final : public DragLaw
 public:
     explicit KochHillDrag(const KochHillSettings& settings = {});
     static std::unique_ptr<DragLaw> create(const DragCoefficients& coeffs);
-    std::string name() const override { return "kochHill"; }
+    std::string name() const override { return "KochHill"; }
     double betaOverSolidsFraction(const DragState& s) const override;
     //- The dimensionless force F(phi, Re) with Re = Re_p/2.
     double normalisedForce(double phi, double Re) const;

@@ -18,7 +18,7 @@ class ModifiedHappelDrag final : public DragLaw
 {
 public:
     static std::unique_ptr<DragLaw> create(const DragCoefficients& coeffs);
-    std::string name() const override { return "modifiedHappel"; }
+    std::string name() const override { return "ModifiedHappel"; }
     double betaOverSolidsFraction(const DragState& s) const override;
     //- The voidage function f(eps) of eq. 4.7.
     static double voidageFunction(double eps);

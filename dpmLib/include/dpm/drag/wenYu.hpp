@@ -25,7 +25,7 @@ class WenYuDrag final : public DragLaw
 public:
     explicit WenYuDrag(const WenYuSettings& settings = {});
     static std::unique_ptr<DragLaw> create(const DragCoefficients& coeffs);
-    std::string name() const override { return "wenYu"; }
+    std::string name() const override { return "WenYu"; }
     double betaOverSolidsFraction(const DragState& s) const override;
     const WenYuSettings& settings() const { return settings_; }
 

@@ -10,6 +10,7 @@ add_library(dpm STATIC
     src/drag/kochHill.cpp
     src/drag/modifiedHappel.cpp
     src/drag/wenYu.cpp
+    src/diagnostics.cpp
     src/energyBudget.cpp
     src/eventEngine.cpp
     src/eventQueue.cpp

@@ -42,7 +42,10 @@ case_test(dpmRun.settlingBed settlingBed dpmRun ok
     --check "s['potentialEnergyEnd'] < s['potentialEnergyStart']"
     --check "s['granularTemperatureEnd'] < 1e-5"
     --check "s['maxCollisionsInStep'] < 200*s['nParticles']"
-    --check "s['dissipatedEnergy'] > 0")
+    --check "s['dissipatedEnergy'] > 0"
+    --check "s['energy_maxClosureError'] < 1e-9"
+    --check "abs(s['energy_splittingError']) < 0.005 and s['energy_fDsp'] > 0"
+    --check "s['froudeTheta'] < 1e-3")
 
 # Bad input: a clear error naming file and keyword, non-zero exit, earlier summary kept.
 # (@SEMI@ stands for a semicolon, which CMake would split on.)
@@ -76,6 +79,7 @@ case_test(dpmRun.neighbourListCapacityTooSmall granularGas dpmRun fail --keep-su
 
 # hardSphereFoam validation cases (tests/cases/<name>).
 set(HSF blockMesh+hardSphereFoam)
+set(PLOT ${CMAKE_CURRENT_SOURCE_DIR}/../bin/plotBed:.)
 # A single 100 um sphere released in still air reaches the Schiller-Naumann terminal
 # velocity (eq. 2.37) within 1%; the momentum exchange balances to round-off.
 case_test(hardSphereFoam.terminalVelocity tests/cases/terminalVelocity ${HSF} ok
@@ -102,12 +106,23 @@ case_test(hardSphereFoam.wrongDimension tests/cases/fixedBed ${HSF} fail
     --edit "s/^dimension 3/dimension 2/" constant/dpmProperties
     --log "a 2-D case needs a one-cell-thick")
 # The bubbling bed's first 100 steps: the momentum the gas loses equals what the particles
-# gain to round-off in every step; the bed starts lifting (pressure drop above zero).
-case_test(hardSphereFoam.bubblingBedMomentumExchange bubblingBed ${HSF} ok
+# gain to round-off in every step; the bed starts lifting (pressure drop above zero); the
+# particles' momentum budget (gravity, drag, -Vp grad p, walls) closes to round-off; the
+# energy budget (eq. 2.62) closes; two particle snapshots and the pictures are written.
+case_test(hardSphereFoam.bubblingBedFirstSteps bubblingBed ${HSF}+${PLOT} ok
     --edit "s/^endTime         10@SEMI@/endTime 0.01@SEMI@/" system/controlDict
+    --edit "s/^writeInterval   0.05@SEMI@/writeInterval 0.005@SEMI@/" system/controlDict
     --check "s['maxMomentumExchangeRelativeError'] < 1e-12"
     --check "s['nParticles'] == 16000 and s['pressureDropLast'] > 0"
-    --check "abs(s['uMf']/0.3010 - 1) < 0.01")
+    --check "abs(s['uMf']/0.3010 - 1) < 0.01"
+    --check "abs(s['forceBalanceResidual']) < 1e-12"
+    --check "s['energy_maxClosureError'] < 1e-9 and s['energy_Edrag'] != 0 and s['energy_Ebuoy'] != 0"
+    --check "s['particleSnapshots'] == 2 and s['granularTemperature'] > 0"
+    --check "all(__import__('os').path.getsize('postProcessing/' + f + '.png') > 10000 for f in ('particles', 'voidFraction', 'pressureDrop', 'energyFractions', 'granularTemperature'))")
+# An unknown diagnostic is refused before the run starts.
+case_test(hardSphereFoam.unknownDiagnostic bubblingBed ${HSF} fail
+    --edit "s/    energyBudget    yes@SEMI@/    energyBalance yes@SEMI@/" constant/dpmProperties
+    --log "Unknown keyword energyBalance" --log "flowStructure")
 # A nozzle patch next to the distributor gets its own superficial velocity (a jet).
 case_test(hardSphereFoam.jetPatch tests/cases/jetColumn blockMesh+topoSet+createPatch:-overwrite+hardSphereFoam ok
     --check "abs(s['superficialInflow_jet']/(2*0.005**2) - 1) < 1e-9"

@@ -16,7 +16,17 @@ public:
                     ? listedParticles<D>(s, fill, needsRotation(s))
                     : generateParticles<D>(s, fill, needsRotation(s)))
     {}
-    void step() override { sim_.step(); }
+    void step() override
+    {
+        sim_.step();
+        if (diagnostics_) diagnostics_->sample(nullptr);
+    }
+    void startDiagnostics(const DiagnosticsSettings& s, const std::string& dir) override
+    {
+        diagnostics_ = std::make_unique<Diagnostics<D>>(s, sim_, nullptr, dir);
+    }
+    void writeParticles() override { if (diagnostics_) diagnostics_->writeParticles(); }
+    void addDiagnostics(Summary& s) const override { if (diagnostics_) diagnostics_->addTo(s); }
     double time() const override { return sim_.time(); }
     std::size_t nParticles() const override { return sim_.particles().size(); }
     const EngineStats& stats() const override { return sim_.stats(); }
@@ -39,6 +49,7 @@ public:
 
 private:
     Simulation<D> sim_;
+    std::unique_ptr<Diagnostics<D>> diagnostics_;
 };
 
 } // namespace
@@ -96,6 +107,7 @@ Summary runSummary(const ParticleRun& run, const RunStart& start, double wallTim
     s.add("predictWallTime", st.predictSeconds);
     s.add("neighbourListWallTime", st.listSeconds);
     s.add("eventWallTime", st.eventSeconds);
+    run.addDiagnostics(s);
     return s;
 }
 

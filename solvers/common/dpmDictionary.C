@@ -151,7 +151,7 @@ dpm::Settings Foam::dpmDictionary::readSettings
     wordList allowed
     (
         {"dimension", "domain", "species", "collision", "neighbourList",
-         "externalAcceleration", "initialParticles", "nThreads", "progressInterval"}
+         "externalAcceleration", "initialParticles", "nThreads", "progressInterval", "diagnostics"}
     );
     allowed.append(extraKeywords);
     checkKeywords(dict, allowed);
@@ -182,6 +182,24 @@ dpm::Settings Foam::dpmDictionary::readSettings
     return s;
 }
 
+
+dpm::DiagnosticsSettings Foam::dpmDictionary::readDiagnostics
+(
+    const dictionary& dpmProperties,
+    const wordList& extraSwitches
+)
+{
+    const dictionary& dict = dpmProperties.subOrEmptyDict("diagnostics");
+    wordList allowed({"energyBudget", "flowStructure", "particleOutput", "sampleInterval"});
+    allowed.append(extraSwitches);
+    checkKeywords(dict, allowed);
+    dpm::DiagnosticsSettings d;
+    d.energyBudget = dict.getOrDefault<Switch>("energyBudget", false);
+    d.flowStructure = dict.getOrDefault<Switch>("flowStructure", false);
+    d.particleOutput = dict.getOrDefault<Switch>("particleOutput", false);
+    d.sampleInterval = readInRange(dict, "sampleInterval", 0, GREAT, 0, false);
+    return d;
+}
 
 std::map<std::string, double> Foam::dpmDictionary::readCoefficients(const dictionary& dict)
 {

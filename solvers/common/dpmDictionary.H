@@ -18,6 +18,7 @@ SourceFiles
 #include "vector.H"
 #include "wordList.H"
 
+#include "dpm/diagnostics.hpp"
 #include "dpm/settings.hpp"
 
 #include <map>
@@ -44,6 +45,15 @@ dpm::Settings readSettings
 
 //- A dictionary of scalar coefficients (e.g. a drag law's <name>Coeffs) as a map.
 std::map<std::string, double> readCoefficients(const dictionary& dict);
+
+//- The optional diagnostics sub-dictionary: energyBudget, flowStructure,
+//  particleOutput (switches, default off), sampleInterval (s, default 0: every step).
+//  `extraSwitches` are further switches the application reads itself.
+dpm::DiagnosticsSettings readDiagnostics
+(
+    const dictionary& dpmProperties,
+    const wordList& extraSwitches = wordList()
+);
 
 //- The initialParticles sub-dictionary.
 dpm::InitialFill readInitialFill(const dictionary& dpmProperties, const dpm::Settings& settings);

@@ -45,6 +45,7 @@ int main(int argc, char *argv[])
     const dpm::Settings settings =
         dpmDictionary::readSettings(dpmProperties, g.value(), runTime.deltaTValue());
     const dpm::InitialFill fill = dpmDictionary::readInitialFill(dpmProperties, settings);
+    const dpm::DiagnosticsSettings diagnostics = dpmDictionary::readDiagnostics(dpmProperties);
     const scalar progressInterval = dpmProperties.getOrDefault<scalar>("progressInterval", 10);
 
     const label nSteps =
@@ -53,6 +54,7 @@ int main(int argc, char *argv[])
     try
     {
         auto run = dpm::makeParticleRun(settings, fill);
+        run->startDiagnostics(diagnostics, runTime.globalPath()/"postProcessing");
         const dpm::RunStart start = dpm::runStart(*run);
         Info<< "Particles: " << label(run->nParticles()) << ", steps: " << nSteps << nl << endl;
 
@@ -73,6 +75,7 @@ int main(int argc, char *argv[])
 
         const fileName dir(runTime.globalPath()/"postProcessing");
         mkDir(dir);
+        run->writeParticles();
         dpm::runSummary(*run, start, clock.elapsedTime()).write(dir/"summary.json");
         Info<< nl << "Collisions: " << label(run->stats().collisions())
             << ", dissipated energy: " << run->stats().dissipation.total() << " J" << nl

@@ -13,6 +13,7 @@
 #include <chrono>
 #include <numeric>
 
+#include "dpm/diagnostics.hpp"
 #include "dpm/drag/dragLaw.hpp"
 #include "dpm/error.hpp"
 #include "dpm/fluidGrid.hpp"
@@ -181,6 +182,9 @@ private:
     double superficialVelocity() const
     { return inflows_.empty() ? 0.0 : inflows_[0].at(mesh_.time().value()); }
     void writeForceBalance();
+    void startDiagnostics(const IOdictionary& props);
+    //- Theta, Us and solidsFraction for the coming write (particleFields on).
+    void updateParticleFields();
     void writeVoidFractionProfile() const;
 
     const fvMesh& mesh_;
@@ -224,6 +228,9 @@ private:
     //- Vertical -sum over cells of (1 - eps) V grad p: the pressure force the particles
     //  would get if their volume were spread as the void fraction spreads it.
     double cellPressureForce_ = 0;
+    std::unique_ptr<dpm::Diagnostics<D>> diagnostics_;
+    std::unique_ptr<volScalarField> theta_, solidsFraction_;
+    std::unique_ptr<volVectorField> Us_;
 };
 
 template<int D>
@@ -262,6 +269,7 @@ phaseOf<D>::phaseOf(const fvMesh& mesh, const IOdictionary& props, const vector&
     dragForce_ = addGasForce("drag");
     pressureForce_ = addGasForce("pressureGradient");
     lastSnapshot_ = dpm::momentumSnapshot(*sim_);
+    startDiagnostics(props);
     // 2-D: the gas sees the virtual depth of eq. 2.50; 3-D: the cell volume
     const double dp = 2.0*settings_.species[fill.species].radius;
     const double rhoP = settings_.species[fill.species].density;
@@ -303,6 +311,52 @@ phaseOf<D>::phaseOf(const fvMesh& mesh, const IOdictionary& props, const vector&
     for (const std::string& name : sim_->forceNames()) *forceFile_ << ' ' << name.c_str();
     *forceFile_ << " floor lid sideWalls momentumRate residual cellPressureForce pressureDropForce"
                 << " (N, vertical components, means over the step)" << endl;
+}
+
+template<int D>
+void phaseOf<D>::startDiagnostics(const IOdictionary& props)
+{
+    const dpm::DiagnosticsSettings ds = dpmDictionary::readDiagnostics(props, {"particleFields"});
+    try
+    {
+        diagnostics_ = std::make_unique<dpm::Diagnostics<D>>
+        (
+            ds, *sim_, &grid_, mesh_.time().globalPath()/"postProcessing"
+        );
+    }
+    catch (const dpm::Error& e)
+    {
+        fatal(std::string(e.what()) + " (diagnostics in constant/dpmProperties)");
+    }
+    if (!props.subOrEmptyDict("diagnostics").getOrDefault<Switch>("particleFields", false)) return;
+    auto io = [&](const word& name)
+    {
+        return IOobject(name, mesh_.time().timeName(), mesh_, IOobject::NO_READ, IOobject::AUTO_WRITE);
+    };
+    theta_ = std::make_unique<volScalarField>(io("Theta"), mesh_, dimensionedScalar(sqr(dimVelocity), Zero));
+    solidsFraction_ = std::make_unique<volScalarField>(io("solidsFraction"), mesh_, dimensionedScalar(dimless, Zero));
+    Us_ = std::make_unique<volVectorField>(io("Us"), mesh_, dimensionedVector(dimVelocity, Zero));
+}
+
+//- Cell granular temperature (eqs. 2.52-2.54), mean solids velocity, solids fraction.
+template<int D>
+void phaseOf<D>::updateParticleFields()
+{
+    if (!theta_) return;
+    const dpm::CellMotion<D> cm = dpm::cellMotion(grid_, sim_->particles());
+    scalarField& th = theta_->primitiveFieldRef();
+    scalarField& fs = solidsFraction_->primitiveFieldRef();
+    vectorField& us = Us_->primitiveFieldRef();
+    forAll(th, c)
+    {
+        th[c] = cm.theta[c];
+        fs[c] = 1.0 - vf_.eps[c];
+        us[c] = Zero;
+        for (int d = 0; d < D; ++d) us[c][d] = cm.meanVelocity[d][c];
+    }
+    theta_->correctBoundaryConditions();
+    solidsFraction_->correctBoundaryConditions();
+    Us_->correctBoundaryConditions();
 }
 
 template<int D>
@@ -563,6 +617,13 @@ void phaseOf<D>::evolve(const volVectorField& U, const volScalarField& p)
         << label(sim_->stats().collisions()) << " in all" << endl;
     dp_ = bedPressureDrop(p);
     writeForceBalance();
+    diagnostics_->sample(&vf_.eps);
+    if (mesh_.time().writeTime())
+    {
+        updateParticleFields();
+        try { diagnostics_->writeParticles(); }
+        catch (const dpm::Error& e) { fatal(e.what()); }
+    }
     if (mesh_.time().value() > statisticsStart_ + 0.5*settings_.deltaT)
     {
         dpSum_ += dp_;
@@ -724,6 +785,15 @@ void phaseOf<D>::writeSummary() const
     s.add("meanVoidFraction", vf_.eps.empty() ? 1.0 : epsSum/vf_.eps.size());
     s.add("dissipatedEnergy", st.dissipation.total());
     s.add("externalWork", sim_->externalWork());
+    // the grid, for post-processing scripts (bin/plotBed)
+    const char* axisName[] = {"X", "Y", "Z"};
+    for (int d = 0; d < D; ++d)
+    {
+        s.add(std::string("gridCells") + axisName[d], static_cast<long long>(grid_.n[d]));
+        s.add(std::string("domainMin") + axisName[d], grid_.lo[d]);
+        s.add(std::string("domainMax") + axisName[d], grid_.hi[d]);
+    }
+    diagnostics_->addTo(s);
     s.write(mesh_.time().globalPath()/"postProcessing"/"summary.json");
     writeVoidFractionProfile();
 }

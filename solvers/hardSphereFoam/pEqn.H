@@ -32,11 +32,11 @@
             phi = phiHbyA - pEqn.flux()/alphaf;
             alphaPhi = alphaf*phi;
             p.relax();
-            // Cell velocity from the superficial fluxes that satisfy continuity, as
-            // twoPhaseEulerFoam's faceMomentum does: HbyA + rAU*reconstruct(...) with
-            // rAUf interpolated across a dense/dilute interface gives the dense cell
-            // about half its gas velocity, and its particles half their drag.
-            U = fvc::reconstruct(alphaPhi)/alpha;
+            // Note: across a dense/dilute interface (rAUf interpolated) this cell
+            // velocity can be well below the one the fluxes carry (README, pressure
+            // balance); it is kept because it is the velocity the gas's own implicit
+            // drag acts on, so that the exchange with the particles is exact.
+            U = HbyA + rAU*fvc::reconstruct((phiForces - pEqn.flux()/alphaf)/rAUf);
             U.correctBoundaryConditions();
         }
     }

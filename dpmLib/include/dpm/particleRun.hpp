@@ -1,5 +1,6 @@
 // Dimension-independent handle on a particle-only run and its summary (used by dpmRun).
 #pragma once
+#include "dpm/diagnostics.hpp"
 #include "dpm/engineStats.hpp"
 #include "dpm/settings.hpp"
 #include "dpm/simulation.hpp"
@@ -21,6 +22,11 @@ public:
     virtual double externalWork() const = 0;
     //- Granular temperature: mass-weighted <|v - <v>|^2> / dimension.
     virtual double granularTemperature() const = 0;
+    //- Switch on the diagnostics (output under `dir`); sampled after every step().
+    virtual void startDiagnostics(const DiagnosticsSettings& s, const std::string& dir) = 0;
+    //- The particle snapshot (at a write time), if particleOutput is on.
+    virtual void writeParticles() = 0;
+    virtual void addDiagnostics(Summary& s) const = 0;
 };
 
 //- Build the particles InitialFill describes (validated) and a simulation of them.

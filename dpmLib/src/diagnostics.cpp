@@ -1,0 +1,156 @@
+// Run-time diagnostics: energy budget and flow-structure rows, particle snapshots.
+#include "dpm/diagnostics.hpp"
+#include "dpm/error.hpp"
+
+#include <filesystem>
+#include <iomanip>
+
+namespace dpm {
+
+namespace {
+
+void openSeries(std::ofstream& os, const std::string& path, const std::vector<std::string>& columns)
+{
+    os.open(path);
+    if (!os) throw Error("cannot write " + path);
+    os << '#';
+    for (const auto& c : columns) os << ' ' << c;
+    os << '\n' << std::setprecision(10);
+}
+
+void writeRow(std::ofstream& os, const std::vector<double>& values)
+{
+    for (std::size_t k = 0; k < values.size(); ++k) os << (k ? " " : "") << values[k];
+    os << '\n';
+}
+
+} // namespace
+
+template<int D>
+Diagnostics<D>::Diagnostics(const DiagnosticsSettings& s, const Simulation<D>& sim,
+                            const FluidGrid<D>* grid, const std::string& dir)
+:
+    s_(s), sim_(sim), dir_(dir)
+{
+    if (s_.sampleInterval < 0) throw Error("diagnostics: sampleInterval must be >= 0");
+    if (!(s_.energyBudget || s_.flowStructure || s_.particleOutput)) return;
+    std::filesystem::create_directories(dir_);
+    grid_ = grid ? *grid : cellsForMeasures();
+    nextSample_ = lastSampleTime_ = sim.time();
+    lastParticleCollisions_ = sim.stats().particleCollisions;
+    if (s_.energyBudget)
+    {
+        budget_ = std::make_unique<EnergyBudget<D>>(sim);
+        openSeries(energyFile_, dir_ + "/energyBudget.dat", EnergyBudget<D>::columns());
+    }
+    if (s_.flowStructure)
+    {
+        openSeries(flowFile_, dir_ + "/flowStructure.dat",
+                   {"time", "theta", "Econv", "Egran", "massCentre", "froudeTheta", "froudeDissipation",
+                    "solidsFractionFluctuation", "collisionFrequency"});
+        startFlow_ = flowStructure(cellMotion(grid_, sim.particles()), sim.particles(), D - 1, grid_.lo[D - 1],
+                                   std::abs(sim.settings().gravity[D - 1]));
+        startRotational_ = sim.energies().rotational;
+        startPotential_ = sim.energies().potential;
+        startDissipation_ = sim.stats().dissipation.total();
+    }
+    if (s_.particleOutput) series_ = std::make_unique<ParticleSeries>(dir_ + "/particles");
+    sample(nullptr);
+}
+
+//- Without a gas grid: cells of about 10 diameters over the particle domain.
+template<int D>
+FluidGrid<D> Diagnostics<D>::cellsForMeasures() const
+{
+    const auto& dom = sim_.settings().domain;
+    const double h = 20.0*sim_.settings().species[0].radius;
+    std::array<double, D> lo{}, hi{};
+    std::array<int, D> n{};
+    std::array<bool, D> periodic{};
+    for (int d = 0; d < D; ++d)
+    {
+        lo[d] = dom.lo[d];
+        hi[d] = dom.hi[d];
+        n[d] = std::max(1, static_cast<int>((hi[d] - lo[d])/h));
+        periodic[d] = dom.periodic[d];
+    }
+    return FluidGrid<D>(lo, hi, n, periodic);
+}
+
+template<int D>
+void Diagnostics<D>::sample(const std::vector<double>* voidFraction)
+{
+    if (!(s_.energyBudget || s_.flowStructure)) return;
+    const double t = sim_.time();
+    if (t + 1e-9*sim_.settings().deltaT < nextSample_) return;
+    nextSample_ = t + s_.sampleInterval;
+    if (s_.energyBudget) writeEnergyRow();
+    if (s_.flowStructure) writeFlowRow(voidFraction);
+    lastSampleTime_ = t;
+}
+
+template<int D>
+void Diagnostics<D>::writeEnergyRow()
+{
+    const EnergyBudgetRow r = budget_->now();
+    maxClosure_ = std::max(maxClosure_, std::abs(r.closureError));
+    writeRow(energyFile_, EnergyBudget<D>::values(r));
+    energyFile_.flush();
+}
+
+template<int D>
+void Diagnostics<D>::writeFlowRow(const std::vector<double>* voidFraction)
+{
+    const auto& p = sim_.particles();
+    lastFlow_ = flowStructure(cellMotion(grid_, p), p, D - 1, grid_.lo[D - 1],
+                              std::abs(sim_.settings().gravity[D - 1]));
+    const EnergySnapshot e = sim_.energies();
+    // eq. 3.6 since the start: E_pot - E_pot^0 is the (negative) change of eq. 2.59
+    lastFroudeDissipation_ = dissipationFroude(sim_.stats().dissipation.total() - startDissipation_,
+                                               lastFlow_.granular - startFlow_.granular,
+                                               e.rotational - startRotational_, e.potential - startPotential_);
+    lastFluctuation_ = voidFraction ? solidsFractionFluctuation(*voidFraction) : 0.0;
+    const double dt = sim_.time() - lastSampleTime_;
+    const long long pp = sim_.stats().particleCollisions;
+    lastFrequency_ = dt > 0 && p.size() > 0 ? 2.0*(pp - lastParticleCollisions_)/(dt*p.size()) : 0.0;
+    lastParticleCollisions_ = pp;
+    writeRow(flowFile_, {sim_.time(), lastFlow_.theta, lastFlow_.convective, lastFlow_.granular,
+                         lastFlow_.massCentre, lastFlow_.froude, lastFroudeDissipation_, lastFluctuation_,
+                         lastFrequency_});
+    flowFile_.flush();
+}
+
+template<int D>
+void Diagnostics<D>::writeParticles()
+{
+    if (series_) series_->write(sim_.particles(), sim_.time());
+}
+
+template<int D>
+void Diagnostics<D>::addTo(Summary& s) const
+{
+    if (budget_)
+    {
+        const EnergyBudgetRow r = budget_->now();
+        const auto names = EnergyBudget<D>::columns();
+        const auto values = EnergyBudget<D>::values(r);
+        for (std::size_t k = 1; k < names.size(); ++k) s.add("energy_" + names[k], values[k]);
+        s.add("energy_maxClosureError", maxClosure_);
+    }
+    if (s_.flowStructure)
+    {
+        s.add("granularTemperature", lastFlow_.theta);
+        s.add("convectiveEnergy", lastFlow_.convective);
+        s.add("granularEnergy", lastFlow_.granular);
+        s.add("bedMassCentre", lastFlow_.massCentre);
+        s.add("froudeTheta", lastFlow_.froude);
+        s.add("froudeDissipation", lastFroudeDissipation_);
+        s.add("solidsFractionFluctuation", lastFluctuation_);
+    }
+    if (series_) s.add("particleSnapshots", static_cast<long long>(series_->times().size()));
+}
+
+template class Diagnostics<2>;
+template class Diagnostics<3>;
+
+} // namespace dpm

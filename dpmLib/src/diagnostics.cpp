@@ -15,7 +15,7 @@ void openSeries(std::ofstream& os, const std::string& path, const std::vector<st
     if (!os) throw Error("cannot write " + path);
     os << '#';
     for (const auto& c : columns) os << ' ' << c;
-    os << '\n' << std::setprecision(10);
+    os << '\n' << std::setprecision(15);
 }
 
 void writeRow(std::ofstream& os, const std::vector<double>& values)

@@ -128,8 +128,21 @@ case_test(hardSphereFoam.jetPatch tests/cases/jetColumn blockMesh+topoSet+create
     --check "abs(s['superficialInflow_jet']/(2*0.005**2) - 1) < 1e-9"
     --check "abs(s['superficialInflow_inlet']/(0.2*(0.01**2 - 0.005**2)) - 1) < 1e-9")
 case_test(hardSphereFoam.unknownVoidFraction2D bubblingBed ${HSF} fail
-    --edit "s/    dragModel       ErgunWenYu@SEMI@/    dragModel ErgunWenYu@SEMI@ voidFraction2D areaOnly@SEMI@/" constant/dpmProperties
+    --edit "s/    voidFraction2D  virtualDepth@SEMI@/    voidFraction2D  areaOnly@SEMI@/" constant/dpmProperties
     --log "voidFraction2D areaOnly" --log "virtualDepth")
+# The face-momentum form needs walls (no cyclic patches) in every direction: refused.
+case_test(hardSphereFoam.faceMomentumRefusesCyclic tests/cases/fixedBed ${HSF} fail
+    --edit "s/    momentumPredictor   yes@SEMI@/    momentumPredictor no@SEMI@ faceMomentum yes@SEMI@/" system/fvSolution
+    --log "faceMomentum needs")
+# The classic fluidization curve (u ramped 0.3 -> 1.8 u_mf through a settled 640-particle
+# bed, face momentum, about 2 minutes): the fixed-bed branch follows Ergun for the bed's
+# measured cells within 10%, the plateau is the buoyant weight per area within 5%, and the
+# u_mf read off the curve is within 5% of the code's Ergun value (measured: 0.988, 1.017,
+# +3.6%; tests/cases/minimumFluidization/fluidizationCurve.py prints them).
+case_test(hardSphereFoam.minimumFluidizationCurve tests/cases/minimumFluidization
+    ${HSF}+/usr/bin/python3:fluidizationCurve.py ok
+    --check "s['uMfLayeredErgun'] > 0 and abs(s['forceBalanceResidual']) < 1e-12")
+set_tests_properties(hardSphereFoam.minimumFluidizationCurve PROPERTIES LABELS "case;validation")
 # bin/plotBed on a small synthetic case: five PNGs that show the bed; missing data named.
 add_test(NAME plotBedScript COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot/testPlotBed.py)
 set_tests_properties(plotBedScript PROPERTIES LABELS unit)

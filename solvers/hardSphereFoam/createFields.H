@@ -27,7 +27,9 @@ setRefCell(p, pimple.dict(), pRefCell, pRefValue);
 mesh.setFluxRequired(p.name());
 
 Info<< "Reading gas properties and particles\n" << endl;
-dpmCoupling particles(mesh, g);
+// Face momentum (pUf/) or cell momentum (pU/), as twoPhaseEulerFoam's PIMPLE switch
+const Switch faceMomentum(pimple.dict().getOrDefault<Switch>("faceMomentum", false));
+dpmCoupling particles(mesh, g, faceMomentum);
 
 const dimensionedScalar rho("rho", dimDensity, particles.gasDensity());
 const dimensionedScalar nu("nu", dimViscosity, particles.gasViscosity()/particles.gasDensity());
@@ -58,3 +60,20 @@ volVectorField dragKUp
     mesh,
     dimensionedVector(dimDensity*dimVelocity/dimTime, Zero)
 );
+
+// Face-momentum form: the same drag per unit volume on the face-normal velocities,
+// implicit coefficient Kf and explicit part Kf Up.n (pUf/pEqn.H)
+surfaceScalarField dragKf
+(
+    IOobject("dragKf", runTime.timeName(), mesh),
+    mesh,
+    dimensionedScalar(dimDensity/dimTime, Zero)
+);
+surfaceScalarField dragKUpf
+(
+    IOobject("dragKUpf", runTime.timeName(), mesh),
+    mesh,
+    dimensionedScalar(dimDensity*dimVelocity/dimTime, Zero)
+);
+dragKUpf.setOriented();     // a face-normal component, like a flux
+phi.oldTime();

@@ -41,8 +41,10 @@ public:
     virtual ~phase() = default;
     virtual void voidFraction(volScalarField& alpha) = 0;
     virtual void dragCoefficients(const volVectorField&, const volScalarField&, volScalarField&, volVectorField&) = 0;
+    virtual void faceDragCoefficients(const surfaceScalarField&, const volScalarField&, surfaceScalarField&,
+                                      surfaceScalarField&, surfaceScalarField&) = 0;
     virtual void setInletVelocity(const volScalarField& alpha, volVectorField& U) const = 0;
-    virtual void evolve(const volVectorField& U, const volScalarField& p) = 0;
+    virtual void evolve(const volVectorField& U, const volScalarField& p, const surfaceScalarField& alphaPhi) = 0;
     virtual void write() = 0;
     virtual void writeSummary() const = 0;
 };
@@ -165,13 +167,17 @@ template<int D>
 class phaseOf final : public dpmCoupling::phase
 {
 public:
-    phaseOf(const fvMesh& mesh, const IOdictionary& props, const vector& g, const gasProperties& gp);
+    phaseOf(const fvMesh& mesh, const IOdictionary& props, const vector& g, const gasProperties& gp,
+            bool faceMomentum);
 
     void voidFraction(volScalarField& alpha) override;
     void dragCoefficients(const volVectorField& U, const volScalarField& alpha,
                           volScalarField& K, volVectorField& KUp) override;
     void setInletVelocity(const volScalarField& alpha, volVectorField& U) const override;
-    void evolve(const volVectorField& U, const volScalarField& p) override;
+    void faceDragCoefficients(const surfaceScalarField& alphaPhi, const volScalarField& alpha,
+                              surfaceScalarField& alphaf, surfaceScalarField& Kf,
+                              surfaceScalarField& KUpf) override;
+    void evolve(const volVectorField& U, const volScalarField& p, const surfaceScalarField& alphaPhi) override;
     void write() override;
     void writeSummary() const override;
 
@@ -182,6 +188,28 @@ private:
     double superficialVelocity() const
     { return inflows_.empty() ? 0.0 : inflows_[0].at(mesh_.time().value()); }
     void writeForceBalance();
+    //- Bed height, void fraction and u_mf at it, now (`when` names the instant in the log).
+    void measureBed(const char* when);
+    void computeGasVoidFraction();
+    //- Ergun's fixed-bed pressure drop of the measured bed at superficial velocity u:
+    //  cell layers in series, the cells of a layer in parallel.
+    double layeredErgunPressureDrop(double u) const;
+    //- Layered Ergun pressure drop of the measured bed at the inflow now.
+    double ergunBedPressureDrop() const;
+    //- Cell form: gas velocity and pressure gradient at the particles from cell values.
+    void setGasForcesFromCells(const volVectorField& U, const volScalarField& p);
+    //- Face form: the same from face values, with the gas's loss from dragKf, dragKUpf.
+    void setGasForcesFromFaces(const volScalarField& p, const surfaceScalarField& alphaPhi);
+    //- Internal faces of the mesh in the order of dpm::faceStencil, with their normal's sign.
+    void buildFaceMap();
+    double particleDragCoefficient(std::size_t i, double slip) const;
+    void setFaceVoidFraction(const volScalarField& alpha, surfaceScalarField& alphaf) const;
+    void copyDragToInflowFaces(surfaceScalarField& Kf, surfaceScalarField& KUpf) const;
+    std::size_t internalFaceNear(const vector& x, int d) const;
+    //- values[d][k] = field on face k normal to d; an oriented field (a flux, a normal
+    //  gradient) is turned to +d, and divided by |Sf| if perArea.
+    void faceValues(const surfaceScalarField& field, bool oriented, bool perArea,
+                    std::array<std::vector<double>, D>& values) const;
     void startDiagnostics(const IOdictionary& props);
     //- Theta, Us and solidsFraction for the coming write (particleFields on).
     void updateParticleFields();
@@ -219,7 +247,8 @@ private:
     bool frozen_ = false, virtualDepthVoidFraction_ = false;
     const volVectorField* lastU_ = nullptr;
     double couplingSeconds_ = 0, lastProgress_ = 0;
-    double statisticsStart_ = 0, bedVoidFraction_ = -1, uMfBed_ = 0;     // void fraction, drag coefficients, particle forces
+    double statisticsStart_ = 0, bedVoidFraction_ = -1, uMfBed_ = 0, bedHeight_ = 0, uMfLayered_ = 0;
+    std::vector<double> bedCellVoidFraction_;     // void fraction, drag coefficients, particle forces
     dpm::RunStart start_;
     clockTime clock_;
     std::unique_ptr<OFstream> dpFile_, exchangeFile_, forceFile_;
@@ -231,14 +260,28 @@ private:
     std::unique_ptr<dpm::Diagnostics<D>> diagnostics_;
     std::unique_ptr<volScalarField> theta_, solidsFraction_;
     std::unique_ptr<volVectorField> Us_;
+    // face-momentum form
+    bool faceMomentum_ = false;
+    dpm::FaceWeights<D> faceWeights_;
+    std::array<std::vector<label>, D> faceLabel_;
+    std::array<std::vector<double>, D> faceSign_, faceJ_, faceGrad_;
+    //- Volume of a face's staggered control volume: a cell volume, and half more for the
+    //  first and last internal face along the normal, whose volumes take in the
+    //  half cells by the boundary (the stencils clamp to them).
+    std::array<std::vector<double>, D> faceVolume_;
+    const surfaceScalarField* Kf_ = nullptr;
+    const surfaceScalarField* KUpf_ = nullptr;
+    const surfaceScalarField* alphaf_ = nullptr;
 };
 
 template<int D>
-phaseOf<D>::phaseOf(const fvMesh& mesh, const IOdictionary& props, const vector& g, const gasProperties& gp)
+phaseOf<D>::phaseOf(const fvMesh& mesh, const IOdictionary& props, const vector& g, const gasProperties& gp,
+                    bool faceMomentum)
 :
     mesh_(mesh),
     settings_(dpmDictionary::readSettings(props, g, mesh.time().deltaTValue(), {"coupling"})),
-    grid_(meshGrid<D>(mesh))
+    grid_(meshGrid<D>(mesh)),
+    faceMomentum_(faceMomentum)
 {
     gas = gp;
     for (int d = 0; d < D; ++d)
@@ -274,6 +317,7 @@ phaseOf<D>::phaseOf(const fvMesh& mesh, const IOdictionary& props, const vector&
     const double dp = 2.0*settings_.species[fill.species].radius;
     const double rhoP = settings_.species[fill.species].density;
     cellVolume_ = D == 2 ? dpm::virtualCellVolume(grid_.h[0], grid_.h[1], dp) : grid_.cellVolume();
+    if (faceMomentum_) buildFaceMap();
     double weight = 0;
     const auto& p = sim_->particles();
     for (std::size_t i = 0; i < p.size(); ++i) weight += p.mass[i]*(1.0 - gas.density/rhoP)*mag(g);
@@ -282,20 +326,7 @@ phaseOf<D>::phaseOf(const fvMesh& mesh, const IOdictionary& props, const vector&
     buoyantWeightPerArea_ = weight/bottomArea;
     bottomArea_ = bottomArea;
     start_ = dpm::RunStart{sim_->energies(), 0.0, sim_->time()};
-    {
-        dpm::computeVoidFraction(grid_, sim_->particles().r, sim_->particles().radius, vf_);
-        double sum = 0;
-        long count = 0;
-        for (double e : vf_.eps) if (e < 0.8) { sum += e; ++count; }
-        bedVoidFraction_ = count > 0 ? sum/count : 1.0;
-        if (bedVoidFraction_ < 1.0)
-        {
-            try { uMfBed_ = dpm::minimumFluidizationVelocity(system_, bedVoidFraction_); }
-            catch (const dpm::Error&) { uMfBed_ = 0; }
-        }
-        Info<< "Initial bed void fraction (cells below 0.8): " << bedVoidFraction_
-            << ", u_mf at it: " << uMfBed_ << " m/s" << endl;
-    }
+    measureBed("initial");
     Info<< "Particles: " << label(p.size()) << ", gas density " << gas.density << " kg/m3"
         << ", u_mf (Ergun force balance) = " << uMf_ << " m/s, terminal velocity "
         << uTerminal_ << " m/s"
@@ -303,7 +334,7 @@ phaseOf<D>::phaseOf(const fvMesh& mesh, const IOdictionary& props, const vector&
         << "Buoyant weight per area: " << buoyantWeightPerArea_ << " Pa" << endl;
     mkDir(mesh.time().globalPath()/"postProcessing");
     dpFile_ = std::make_unique<OFstream>(mesh.time().globalPath()/"postProcessing"/"bedPressureDrop.dat");
-    *dpFile_ << "# time pressureDrop runningMean runningStd superficialVelocity" << endl;
+    *dpFile_ << "# time pressureDrop runningMean runningStd superficialVelocity ergunFixedBed" << endl;
     exchangeFile_ = std::make_unique<OFstream>(mesh.time().globalPath()/"postProcessing"/"momentumExchange.dat");
     *exchangeFile_ << "# time gasLoss(x y[ z]) particleGain(x y[ z]) relativeDifference" << endl;
     forceFile_ = std::make_unique<OFstream>(mesh.time().globalPath()/"postProcessing"/"particleForceBalance.dat");
@@ -357,6 +388,53 @@ void phaseOf<D>::updateParticleFields()
     theta_->correctBoundaryConditions();
     solidsFraction_->correctBoundaryConditions();
     Us_->correctBoundaryConditions();
+}
+
+//- The bed: height twice its mass centre (eq. 3.8; a uniform bed from the floor to H has
+//  its centre at H/2, and a rough top surface does not bias it), void fraction of the bed as a
+//  whole (particle volume over bed volume; in 2-D with eq. 2.48 the transform of its
+//  solids area fraction unless voidFraction2D is virtualDepth), u_mf at it (Ergun).
+//  Measured at the start and again at statisticsStartTime, when a bed has settled.
+template<int D>
+void phaseOf<D>::measureBed(const char* when)
+{
+    const auto& p = sim_->particles();
+    const int up = D - 1;
+    double mh = 0, m = 0, measure = 0, volume = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        mh += p.mass[i]*(p.r[up][i] - grid_.lo[up]);
+        m += p.mass[i];
+        measure += D == 2 ? M_PI*p.radius[i]*p.radius[i] : dpm::sphereVolume(p.radius[i]);
+        volume += dpm::sphereVolume(p.radius[i]);
+    }
+    bedHeight_ = m > 0 ? 2.0*mh/m : 0.0;
+    const double base = bottomArea_*bedHeight_;          // 2-D: width x virtual depth x height
+    double across = 1;
+    for (int d = 0; d < up; ++d) across *= grid_.hi[d] - grid_.lo[d];
+    const double fraction = measure/(across*bedHeight_);  // area (2-D) or volume (3-D) fraction
+    bedVoidFraction_ = D == 3 ? 1.0 - fraction
+        : virtualDepthVoidFraction_ ? 1.0 - volume/base : dpm::voidFraction3DFrom2D(1.0 - fraction);
+    try { uMfBed_ = dpm::minimumFluidizationVelocity(system_, bedVoidFraction_); }
+    catch (const dpm::Error&) { uMfBed_ = 0; }
+    // the cells' void fractions, and the velocity where their Ergun pressure drop carries
+    // the bed (bisection: the pressure drop grows with u)
+    computeGasVoidFraction();
+    bedCellVoidFraction_ = vf_.eps;
+    double lo = 0, hi = 10*uTerminal_;
+    uMfLayered_ = 0;
+    if (layeredErgunPressureDrop(hi) > buoyantWeightPerArea_)
+    {
+        for (int it = 0; it < 100; ++it)
+        {
+            const double mid = 0.5*(lo + hi);
+            (layeredErgunPressureDrop(mid) < buoyantWeightPerArea_ ? lo : hi) = mid;
+        }
+        uMfLayered_ = 0.5*(lo + hi);
+    }
+    Info<< "Bed (" << when << "): height " << bedHeight_ << " m, void fraction " << bedVoidFraction_
+        << ", u_mf at it " << uMfBed_ << " m/s (Ergun); u_mf of its cell layers "
+        << uMfLayered_ << " m/s (layered Ergun)" << endl;
 }
 
 template<int D>
@@ -455,19 +533,26 @@ typename phaseOf<D>::Inflow phaseOf<D>::readInflow(const dictionary& in) const
     return f;
 }
 
+//- vf_ for the particles now (all at the current time between steps, no lazy offsets):
+//  exact overlaps, then eq. 2.48 in 2-D, or with voidFraction2D virtualDepth
+//  eps = 1 - particle volume / virtual cell volume (eq. 2.50), the volumes the
+//  particles' -Vp grad p is counted with.
+template<int D>
+void phaseOf<D>::computeGasVoidFraction()
+{
+    dpm::computeVoidFraction(grid_, sim_->particles().r, sim_->particles().radius, vf_);
+    if (D == 2 && virtualDepthVoidFraction_)
+    {
+        dpm::particleVolumePerCell(vf_.weights, sim_->particles().radius, grid_.nCells(), work_);
+        for (int c = 0; c < grid_.nCells(); ++c) vf_.eps[c] = 1.0 - work_[c]/cellVolume_;
+    }
+}
+
 template<int D>
 void phaseOf<D>::voidFraction(volScalarField& alpha)
 {
     const auto t0 = steadyClock::now();
-    // particles are all at the current time between steps (no lazy offsets)
-    dpm::computeVoidFraction(grid_, sim_->particles().r, sim_->particles().radius, vf_);
-    if (D == 2 && virtualDepthVoidFraction_)
-    {
-        // eps = 1 - particle volume / virtual cell volume (eq. 2.50) instead of eq. 2.48:
-        // the same volumes the particles' buoyancy -Vp grad p is counted with
-        dpm::particleVolumePerCell(vf_.weights, sim_->particles().radius, grid_.nCells(), work_);
-        for (int c = 0; c < grid_.nCells(); ++c) vf_.eps[c] = 1.0 - work_[c]/cellVolume_;
-    }
+    computeGasVoidFraction();
     scalarField& a = alpha.primitiveFieldRef();
     forAll(a, c)
     {
@@ -489,6 +574,203 @@ void phaseOf<D>::voidFraction(volScalarField& alpha)
     }
     alpha.correctBoundaryConditions();
     couplingSeconds_ += secondsSince(t0);
+}
+
+//- Kp = Vp beta/(1 - eps) of particle i (eq. 2.34) at its void fraction and slip speed.
+template<int D>
+double phaseOf<D>::particleDragCoefficient(std::size_t i, double slip) const
+{
+    const auto& p = sim_->particles();
+    dpm::DragState state;
+    state.voidFraction = std::min(epsP_[i], maxVoidFractionForDrag_);
+    state.slip = slip;
+    state.diameter = 2*p.radius[i];
+    state.gasDensity = gas.density;
+    state.gasViscosity = gas.viscosity;
+    return dpm::sphereVolume(p.radius[i])*drag_->betaOverSolidsFraction(state);
+}
+
+template<int D>
+void phaseOf<D>::faceDragCoefficients(const surfaceScalarField& alphaPhi, const volScalarField& alpha,
+                                      surfaceScalarField& alphaf, surfaceScalarField& Kf,
+                                      surfaceScalarField& KUpf)
+{
+    const auto t0 = steadyClock::now();
+    const auto& p = sim_->particles();
+    const std::size_t n = p.size();
+    weights_.build(grid_, p.r);
+    faceWeights_.build(grid_, p.r);
+    Kp_.assign(n, 0.0);
+    weights_.interpolate(alpha.primitiveField().cdata(), epsP_);
+    faceValues(alphaPhi, true, true, faceJ_);      // the previous step's superficial velocities
+    setFaceVoidFraction(alpha, alphaf);
+    std::array<std::vector<double>, D> af;
+    faceValues(alphaf, false, false, af);
+    Kf = dimensionedScalar(Kf.dimensions(), Zero);
+    KUpf = dimensionedScalar(KUpf.dimensions(), Zero);
+    scalarField& kf = Kf.primitiveFieldRef();
+    scalarField& kuf = KUpf.primitiveFieldRef();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        double slip2 = 0;
+        for (int d = 0; d < D; ++d)
+        {
+            const double s = faceWeights_.at(d, i).interpolate(faceJ_[d].data())/epsP_[i] - p.v[d][i];
+            slip2 += s*s;
+        }
+        Kp_[i] = particleDragCoefficient(i, std::sqrt(slip2));
+        // drag on the gas at face f: w Kp (alphaf u_f/eps_p - v_p.n), u_f = phi_f/|Sf|
+        for (int d = 0; d < D; ++d)
+        {
+            const auto& st = faceWeights_.at(d, i);
+            for (int k = 0; k < st.size; ++k)
+            {
+                const label f = faceLabel_[d][st.cell[k]];
+                const double w = st.weight[k]*Kp_[i]/faceVolume_[d][st.cell[k]];
+                kf[f] += w*af[d][st.cell[k]]/epsP_[i];
+                kuf[f] += w*faceSign_[d][st.cell[k]]*p.v[d][i];
+            }
+        }
+    }
+    copyDragToInflowFaces(Kf, KUpf);
+    Kf_ = &Kf;
+    KUpf_ = &KUpf;
+    alphaf_ = &alphaf;
+    couplingSeconds_ += secondsSince(t0);
+}
+
+//- Face void fraction: interpolated, and where the gas void fraction is particle volume
+//  over cell volume (3-D, or 2-D with voidFraction2D virtualDepth) 1 - sum Vp w / V with
+//  the particles' staggered weights, so that the pressure force the particles get and the
+//  one the gas gets at the faces add up to the whole (sum of grad p over the faces).
+template<int D>
+void phaseOf<D>::setFaceVoidFraction(const volScalarField& alpha, surfaceScalarField& alphaf) const
+{
+    alphaf = fvc::interpolate(alpha);
+    if (D == 2 && !virtualDepthVoidFraction_) return;
+    const auto& p = sim_->particles();
+    scalarField& a = alphaf.primitiveFieldRef();
+    for (int d = 0; d < D; ++d)
+        for (const label f : faceLabel_[d]) a[f] = 1.0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        const double Vp = dpm::sphereVolume(p.radius[i]);
+        for (int d = 0; d < D; ++d)
+        {
+            const auto& st = faceWeights_.at(d, i);
+            for (int k = 0; k < st.size; ++k)
+                a[faceLabel_[d][st.cell[k]]] -= st.weight[k]*Vp/faceVolume_[d][st.cell[k]];
+        }
+    }
+    for (int d = 0; d < D; ++d)
+        for (const label f : faceLabel_[d])
+            if (a[f] < minVoidFraction_)
+            {
+                fatal("face void fraction " + std::to_string(a[f]) + " at face " + std::to_string(f)
+                    + " is below minVoidFraction " + std::to_string(minVoidFraction_)
+                    + ": the grid is too fine for the particles");
+            }
+}
+
+//- The distributor's (and jets') boundary faces get the drag of the internal face next
+//  to them: the particles of the half cell by the boundary act on that face's control
+//  volume, and the fixed-flux pressure gradient of the boundary face (constrainPressure)
+//  must carry their resistance too, or the pressure drop over that half cell is lost.
+template<int D>
+void phaseOf<D>::copyDragToInflowFaces(surfaceScalarField& Kf, surfaceScalarField& KUpf) const
+{
+    for (const Inflow& in : inflows_)
+    {
+        const fvPatch& fp = mesh_.boundary()[in.patch];
+        scalarField& kb = Kf.boundaryFieldRef()[in.patch];
+        scalarField& kub = KUpf.boundaryFieldRef()[in.patch];
+        forAll(fp, i)
+        {
+            const vector& Sf = fp.Sf()[i];
+            int d = 0;
+            for (int e = 1; e < D; ++e) if (mag(Sf[e]) > mag(Sf[d])) d = e;
+            const auto k = internalFaceNear(fp.Cf()[i], d);
+            kb[i] = Kf[faceLabel_[d][k]];
+            // along +d on the internal face, along the boundary face's outward normal here
+            const double up = KUpf[faceLabel_[d][k]]*faceSign_[d][k];
+            kub[i] = Sf[d] > 0 ? up : -up;
+        }
+    }
+}
+
+//- Local index (dpm::faceStencil order) of the internal face normal to d nearest to x.
+template<int D>
+std::size_t phaseOf<D>::internalFaceNear(const vector& x, int d) const
+{
+    const auto m = dpm::internalFaceCounts(grid_, d);
+    std::size_t index = 0, stride = 1;
+    for (int e = 0; e < D; ++e)
+    {
+        const double s = (x[e] - grid_.lo[e])/grid_.h[e];
+        const long i = e == d ? std::lround(s) - 1 : static_cast<long>(std::floor(s));
+        index += static_cast<std::size_t>(std::clamp<long>(i, 0, m[e] - 1))*stride;
+        stride *= m[e];
+    }
+    return index;
+}
+
+template<int D>
+void phaseOf<D>::faceValues(const surfaceScalarField& field, bool oriented, bool perArea,
+                            std::array<std::vector<double>, D>& values) const
+{
+    const scalarField& magSf = mesh_.magSf().primitiveField();
+    for (int d = 0; d < D; ++d)
+    {
+        values[d].resize(faceLabel_[d].size());
+        for (std::size_t k = 0; k < faceLabel_[d].size(); ++k)
+        {
+            const label f = faceLabel_[d][k];
+            const double sign = oriented ? faceSign_[d][k] : 1.0;
+            values[d][k] = field[f]*(perArea ? sign/magSf[f] : sign);
+        }
+    }
+}
+
+//- Internal faces in the order of dpm::faceStencil: along the normal d, face i lies at
+//  lo + (i + 1) h; across, at the cell centres.
+template<int D>
+void phaseOf<D>::buildFaceMap()
+{
+    for (int d = 0; d < D; ++d)
+    {
+        if (grid_.periodic[d] || grid_.n[d] < 2)
+        {
+            fatal("faceMomentum needs at least two cells and no cyclic patches in every solved direction"
+                  " (direction " + std::to_string(d) + "); use the cell form (faceMomentum no)");
+        }
+        const auto m = dpm::internalFaceCounts(grid_, d);
+        std::size_t count = 1;
+        for (int e = 0; e < D; ++e) count *= m[e];
+        faceLabel_[d].assign(count, -1);
+        faceSign_[d].assign(count, 0.0);
+        faceVolume_[d].assign(count, cellVolume_);
+        for (std::size_t k = 0; k < count; ++k)
+        {
+            std::size_t rest = k;
+            for (int e = 0; e < d; ++e) rest /= m[e];
+            const long along = static_cast<long>(rest % m[d]);
+            if (along == 0) faceVolume_[d][k] += 0.5*cellVolume_;
+            if (along == m[d] - 1) faceVolume_[d][k] += 0.5*cellVolume_;
+        }
+    }
+    const vectorField& Sf = mesh_.Sf().primitiveField();
+    const vectorField& Cf = mesh_.Cf().primitiveField();
+    for (label f = 0; f < mesh_.nInternalFaces(); ++f)
+    {
+        int d = 0;
+        for (int e = 1; e < D; ++e) if (mag(Sf[f][e]) > mag(Sf[f][d])) d = e;
+        const std::size_t index = internalFaceNear(Cf[f], d);
+        faceLabel_[d][index] = f;
+        faceSign_[d][index] = Sf[f][d] > 0 ? 1.0 : -1.0;
+    }
+    for (int d = 0; d < D; ++d)
+        for (const label f : faceLabel_[d])
+            if (f < 0) fatal("faceMomentum: the mesh's internal faces do not match its uniform grid");
 }
 
 template<int D>
@@ -516,15 +798,7 @@ void phaseOf<D>::dragCoefficients(const volVectorField& U, const volScalarField&
             const double s = st.interpolate(u, 3, d) - p.v[d][i];
             slip2 += s*s;
         }
-        const double eps = std::min(epsP_[i], maxVoidFractionForDrag_);
-        const double Vp = dpm::sphereVolume(p.radius[i]);
-        dpm::DragState state;
-        state.voidFraction = eps;
-        state.slip = std::sqrt(slip2);
-        state.diameter = 2*p.radius[i];
-        state.gasDensity = gas.density;
-        state.gasViscosity = gas.viscosity;
-        Kp_[i] = Vp*drag_->betaOverSolidsFraction(state);
+        Kp_[i] = particleDragCoefficient(i, std::sqrt(slip2));
         st.spread(Kp_[i]/cellVolume_, k.data());
         for (int d = 0; d < D; ++d) st.spread(Kp_[i]*p.v[d][i]/cellVolume_, &ku[0][0], 3, d);
     }
@@ -550,27 +824,15 @@ void phaseOf<D>::setInletVelocity(const volScalarField& alpha, volVectorField& U
 }
 
 template<int D>
-void phaseOf<D>::evolve(const volVectorField& U, const volScalarField& p)
+void phaseOf<D>::setGasForcesFromCells(const volVectorField& U, const volScalarField& p)
 {
-    const auto t0 = steadyClock::now();
-    lastU_ = &U;
-    auto& part = sim_->particles();
-    const std::size_t n = part.size();
+    const auto& part = sim_->particles();
     const volVectorField gradP(fvc::grad(p));
     const double* u = &U.primitiveField()[0][0];
     const double* gp = &gradP.primitiveField()[0][0];
-    cellPressureForce_ = 0;
-    for (int c = 0; c < grid_.nCells(); ++c) cellPressureForce_ -= cellVolume_*(1.0 - vf_.eps[c])*gp[3*c + D - 1];
-    for (int d = 0; d < D; ++d)
-    {
-        dragForce_->a[d].assign(n, 0.0);
-        pressureForce_->a[d].assign(n, 0.0);
-    }
-    gasLoss_ = {};
-    particleGain_ = {};
     // What the gas loses, sum over cells of V (K u - K Up), equals what the particles
     // gain, sum of Kp (u_p - v_p), because each particle's weights sum to one.
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t i = 0; i < part.size(); ++i)
     {
         const auto& st = weights_[i];
         const double Vp = dpm::sphereVolume(part.radius[i]);
@@ -584,6 +846,62 @@ void phaseOf<D>::evolve(const volVectorField& U, const volScalarField& p)
             pressureForce_->a[d][i] = -Vp*st.interpolate(gp, 3, d)*part.invMass[i];
         }
     }
+}
+
+template<int D>
+void phaseOf<D>::setGasForcesFromFaces(const volScalarField& p, const surfaceScalarField& alphaPhi)
+{
+    const auto& part = sim_->particles();
+    faceValues(alphaPhi, true, true, faceJ_);
+    faceValues(surfaceScalarField(fvc::snGrad(p)), true, false, faceGrad_);
+    // the particles: superficial face velocity over their void fraction, face pressure gradient
+    for (std::size_t i = 0; i < part.size(); ++i)
+    {
+        const double Vp = dpm::sphereVolume(part.radius[i]);
+        for (int d = 0; d < D; ++d)
+        {
+            const auto& st = faceWeights_.at(d, i);
+            const double drag = Kp_[i]*(st.interpolate(faceJ_[d].data())/epsP_[i] - part.v[d][i]);
+            particleGain_[d] += drag;
+            dragForce_->a[d][i] = drag*part.invMass[i];
+            pressureForce_->a[d][i] = -Vp*st.interpolate(faceGrad_[d].data())*part.invMass[i];
+        }
+    }
+    // the gas: its face drag terms V (Kf u_f - KUpf) on the final face velocities
+    const scalarField& Kf = Kf_->primitiveField();
+    const scalarField& KUpf = KUpf_->primitiveField();
+    const scalarField& alphaf = alphaf_->primitiveField();
+    const scalarField& magSf = mesh_.magSf().primitiveField();
+    for (int d = 0; d < D; ++d)
+        for (std::size_t k = 0; k < faceLabel_[d].size(); ++k)
+        {
+            const label f = faceLabel_[d][k];
+            const double uf = alphaPhi[f]/(alphaf[f]*magSf[f]);
+            gasLoss_[d] += faceSign_[d][k]*faceVolume_[d][k]*(Kf[f]*uf - KUpf[f]);
+        }
+}
+
+template<int D>
+void phaseOf<D>::evolve(const volVectorField& U, const volScalarField& p, const surfaceScalarField& alphaPhi)
+{
+    const auto t0 = steadyClock::now();
+    lastU_ = &U;
+    auto& part = sim_->particles();
+    const std::size_t n = part.size();
+    {
+        const volVectorField gradP(fvc::grad(p));
+        cellPressureForce_ = 0;
+        for (int c = 0; c < grid_.nCells(); ++c)
+            cellPressureForce_ -= cellVolume_*(1.0 - vf_.eps[c])*gradP.primitiveField()[c][D - 1];
+    }
+    for (int d = 0; d < D; ++d)
+    {
+        dragForce_->a[d].assign(n, 0.0);
+        pressureForce_->a[d].assign(n, 0.0);
+    }
+    gasLoss_ = {};
+    particleGain_ = {};
+    if (faceMomentum_) setGasForcesFromFaces(p, alphaPhi); else setGasForcesFromCells(U, p);
     double mag2 = 0, diff2 = 0;
     for (int d = 0; d < D; ++d)
     {
@@ -644,6 +962,48 @@ double phaseOf<D>::bedPressureDrop(const volScalarField& p) const
     return patchMean(inletPatch_) - patchMean(outletPatch_);
 }
 
+template<int D>
+double phaseOf<D>::ergunBedPressureDrop() const
+{
+    return layeredErgunPressureDrop(superficialVelocity());
+}
+
+//- Each layer of cells in series; within a layer the cells in parallel under one
+//  pressure gradient G, each passing the superficial velocity that Ergun gives it,
+//  G = A u + B u^2, their mean being u (bisection on G, which grows with u).
+template<int D>
+double phaseOf<D>::layeredErgunPressureDrop(double u) const
+{
+    const double d = system_.particleDiameter;
+    auto ergun = [&](double eps, double v) { return dpm::ergunPressureGradient(eps, v, d, gas.density, gas.viscosity); };
+    const int nz = grid_.n[D - 1], perLayer = grid_.nCells()/nz;
+    double dp = 0;
+    for (int k = 0; k < nz; ++k)
+    {
+        // Ergun's coefficients of each cell of the layer; empty cells pass any flow freely
+        std::vector<std::pair<double, double>> AB;
+        for (int c = k*perLayer; c < (k + 1)*perLayer; ++c)
+        {
+            const double eps = bedCellVoidFraction_[c];
+            if (eps >= 1.0 - 1e-6) { AB.clear(); break; }
+            const double e1 = ergun(eps, 1.0), e2 = ergun(eps, 2.0);
+            AB.emplace_back(2*e1 - 0.5*e2, 0.5*e2 - e1);
+        }
+        if (AB.empty()) continue;
+        auto meanVelocity = [&](double G)
+        {
+            double sum = 0;
+            for (const auto& [A, B] : AB) sum += B > 0 ? 2*G/(A + std::sqrt(A*A + 4*B*G)) : G/A;
+            return sum/AB.size();
+        };
+        double lo = 0, hi = 1;
+        while (meanVelocity(hi) < u) hi *= 2;
+        for (int it = 0; it < 60; ++it) { const double mid = 0.5*(lo + hi); (meanVelocity(mid) < u ? lo : hi) = mid; }
+        dp += grid_.h[D - 1]*0.5*(lo + hi);
+    }
+    return dp;
+}
+
 //- Vertical forces on the particles over the last step; the statistics window's
 //  start is remembered for the time-averaged balance in summary.json.
 template<int D>
@@ -656,6 +1016,7 @@ void phaseOf<D>::writeForceBalance()
     {
         statisticsSnapshot_ = now;
         statisticsStarted_ = true;
+        if (statisticsStart_ > 0) measureBed("at statisticsStartTime");   // the settled bed
     }
     const int up = D - 1;
     *forceFile_ << mesh_.time().value();
@@ -683,7 +1044,7 @@ void phaseOf<D>::write()
     const double mean = dpSum_/std::max(nDp_, 1L);
     const double var = std::max(dpSum2_/std::max(nDp_, 1L) - mean*mean, 0.0);
     *dpFile_ << mesh_.time().value() << ' ' << dp_ << ' ' << mean << ' ' << std::sqrt(var)
-             << ' ' << superficialVelocity() << endl;
+             << ' ' << superficialVelocity() << ' ' << ergunBedPressureDrop() << endl;
     *exchangeFile_ << mesh_.time().value();
     for (int d = 0; d < D; ++d) *exchangeFile_ << ' ' << gasLoss_[d];
     for (int d = 0; d < D; ++d) *exchangeFile_ << ' ' << particleGain_[d];
@@ -734,8 +1095,11 @@ void phaseOf<D>::writeSummary() const
     s.add("gasDensity", gas.density);
     s.add("uMf", uMf_);
     s.add("terminalVelocity", uTerminal_);
-    s.add("initialBedVoidFraction", bedVoidFraction_);
-    s.add("uMfAtInitialBedVoidFraction", uMfBed_);
+    // the bed as measured at statisticsStartTime (or the start when that is 0)
+    s.add("bedVoidFraction", bedVoidFraction_);
+    s.add("uMfAtBedVoidFraction", uMfBed_);
+    s.add("bedHeight", bedHeight_);
+    s.add("uMfLayeredErgun", uMfLayered_);
     s.add("superficialVelocity", superficialVelocity());
     for (const Inflow& f : inflows_)
     {
@@ -801,7 +1165,7 @@ void phaseOf<D>::writeSummary() const
 } // End anonymous namespace
 
 
-dpmCoupling::dpmCoupling(const fvMesh& mesh, const uniformDimensionedVectorField& g)
+dpmCoupling::dpmCoupling(const fvMesh& mesh, const uniformDimensionedVectorField& g, bool faceMomentum)
 {
     const gasProperties gp = readGasProperties(mesh.time());
     IOdictionary props
@@ -809,8 +1173,8 @@ dpmCoupling::dpmCoupling(const fvMesh& mesh, const uniformDimensionedVectorField
         IOobject("dpmProperties", mesh.time().constant(), mesh, IOobject::MUST_READ, IOobject::NO_WRITE)
     );
     const label dimension = props.get<label>("dimension");
-    if (dimension == 2) phase_ = std::make_unique<phaseOf<2>>(mesh, props, g.value(), gp);
-    else if (dimension == 3) phase_ = std::make_unique<phaseOf<3>>(mesh, props, g.value(), gp);
+    if (dimension == 2) phase_ = std::make_unique<phaseOf<2>>(mesh, props, g.value(), gp, faceMomentum);
+    else if (dimension == 3) phase_ = std::make_unique<phaseOf<3>>(mesh, props, g.value(), gp, faceMomentum);
     else
     {
         FatalIOErrorInFunction(props) << "dimension must be 2 or 3" << exit(FatalIOError);
@@ -827,7 +1191,12 @@ void dpmCoupling::dragCoefficients(const volVectorField& U, const volScalarField
 { phase_->dragCoefficients(U, alpha, K, KUp); }
 void dpmCoupling::setInletVelocity(const volScalarField& alpha, volVectorField& U) const
 { phase_->setInletVelocity(alpha, U); }
-void dpmCoupling::evolve(const volVectorField& U, const volScalarField& p) { phase_->evolve(U, p); }
+void dpmCoupling::faceDragCoefficients(const surfaceScalarField& alphaPhi, const volScalarField& alpha,
+                                       surfaceScalarField& alphaf, surfaceScalarField& Kf,
+                                       surfaceScalarField& KUpf)
+{ phase_->faceDragCoefficients(alphaPhi, alpha, alphaf, Kf, KUpf); }
+void dpmCoupling::evolve(const volVectorField& U, const volScalarField& p, const surfaceScalarField& alphaPhi)
+{ phase_->evolve(U, p, alphaPhi); }
 void dpmCoupling::write() { phase_->write(); }
 void dpmCoupling::writeSummary() const { phase_->writeSummary(); }
 

@@ -35,7 +35,8 @@ public:
     //- The dimension-specific particle phase (dpmLib types stay in dpmCoupling.C).
     class phase;
 
-    dpmCoupling(const fvMesh& mesh, const uniformDimensionedVectorField& g);
+    //- faceMomentum: drag on the face velocities (pUf/) instead of the cell ones (pU/).
+    dpmCoupling(const fvMesh& mesh, const uniformDimensionedVectorField& g, bool faceMomentum);
     ~dpmCoupling();
 
     scalar gasDensity() const;
@@ -53,11 +54,25 @@ public:
         volVectorField& KUp
     );
 
+    //- Face-momentum form: the face void fraction alphaf (from the particles'
+    //  staggered weights where volumes are consistent), and the drag per unit volume
+    //  on the face-normal velocities, Kf = sum w Kp alphaf/eps_p / V and
+    //  KUpf = sum w Kp Up.n / V; the gas velocity at a particle is the interpolated
+    //  superficial face velocity (alphaPhi of the last step) over its void fraction.
+    void faceDragCoefficients
+    (
+        const surfaceScalarField& alphaPhi,
+        const volScalarField& alpha,
+        surfaceScalarField& alphaf,
+        surfaceScalarField& Kf,
+        surfaceScalarField& KUpf
+    );
+
     //- Distributor inlet: interstitial velocity = superficial velocity / eps.
     void setInletVelocity(const volScalarField& alpha, volVectorField& U) const;
 
     //- Forces of eq. 2.34 from the new gas fields, then the collisions of DT.
-    void evolve(const volVectorField& U, const volScalarField& p);
+    void evolve(const volVectorField& U, const volScalarField& p, const surfaceScalarField& alphaPhi);
 
     //- Time series (bed pressure drop, momentum exchange) at every step.
     void write();

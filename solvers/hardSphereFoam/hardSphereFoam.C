@@ -8,8 +8,12 @@ Description
     model) solved with PIMPLE, coupled every time step DT to a hard-sphere
     particle phase (dpmLib) that processes binary collisions event by event.
     The gas carries -eps grad(p), each particle -Vp grad(p) (eq. 2.34); drag
-    is semi-implicit per cell, and the momentum the gas loses equals the
-    momentum the particles gain in every step.
+    is semi-implicit, and the momentum the gas loses equals the momentum the
+    particles gain in every step. Two forms, as twoPhaseEulerFoam's
+    faceMomentum switch in PIMPLE: cell momentum (pU/, drag per cell on the
+    cell velocity) or face momentum (pUf/, drag on the face velocities of a
+    staggered grid, as the thesis's), which keeps dense cells next to dilute
+    ones fluidized.
 
 \*---------------------------------------------------------------------------*/
 
@@ -40,23 +44,43 @@ int main(int argc, char *argv[])
 
         // Particles -> gas: void fraction (eqs. 2.44-2.48) and drag coefficients
         particles.voidFraction(alpha);
-        alphaf = fvc::interpolate(alpha);
-        alphaPhi = alphaf*phi;
-        particles.dragCoefficients(U, alpha, dragK, dragKUp);
+        if (faceMomentum)
+        {
+            particles.faceDragCoefficients(alphaPhi, alpha, alphaf, dragKf, dragKUpf);
+            alphaPhi = alphaf*phi;
+        }
+        else
+        {
+            alphaf = fvc::interpolate(alpha);
+            alphaPhi = alphaf*phi;
+            particles.dragCoefficients(U, alpha, dragK, dragKUp);
+        }
         particles.setInletVelocity(alpha, U);
 
         while (pimple.loop())
         {
-            #include "UEqn.H"
-
-            while (pimple.correct())
+            if (faceMomentum)
             {
-                #include "pEqn.H"
+                #include "pUf/UEqn.H"
+
+                while (pimple.correct())
+                {
+                    #include "pUf/pEqn.H"
+                }
+            }
+            else
+            {
+                #include "pU/UEqn.H"
+
+                while (pimple.correct())
+                {
+                    #include "pU/pEqn.H"
+                }
             }
         }
 
         // Gas -> particles: forces of eq. 2.34, then the collisions of this DT
-        particles.evolve(U, p);
+        particles.evolve(U, p, alphaPhi);
 
         runTime.write();
         particles.write();

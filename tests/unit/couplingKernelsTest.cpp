@@ -649,3 +649,51 @@ TEST(GridWeights, PeriodicWrap)
     EXPECT_EQ(s.cell[1], g.index({0, 1}));
     EXPECT_NEAR(s.weight[1]/(s.weight[0] + s.weight[1]), 0.46, 1e-14);
 }
+
+// Staggered (face) stencils: a linear field sampled at the internal faces normal to d
+// (lo + (i + 1) h along d, cell centres across) is reproduced exactly between them; beyond
+// the first/last internal face the value is clamped to it (nothing on boundary faces).
+TEST(FaceWeights, InterpolationIsExactForLinearFieldsOnInternalFaces)
+{
+    const FluidGrid<2> g({0, 0}, {0.1, 0.4}, {20, 40});
+    auto f = [](double x, double y) { return 0.3 + 5.0*x - 2.0*y; };
+    for (int d = 0; d < 2; ++d)
+    {
+        const auto m = internalFaceCounts(g, d);
+        EXPECT_EQ(m[d], g.n[d] - 1);
+        EXPECT_EQ(m[1 - d], g.n[1 - d]);
+        std::vector<double> field(m[0]*m[1]);
+        for (int j = 0; j < m[1]; ++j)
+            for (int i = 0; i < m[0]; ++i)
+            {
+                const double x = d == 0 ? (i + 1)*g.h[0] : (i + 0.5)*g.h[0];
+                const double y = d == 1 ? (j + 1)*g.h[1] : (j + 0.5)*g.h[1];
+                field[i + m[0]*j] = f(x, y);
+            }
+        Random rng(7 + d);
+        for (int t = 0; t < 500; ++t)
+        {
+            std::array<double, 2> x{};
+            for (int e = 0; e < 2; ++e)
+            {
+                const double lo = e == d ? g.h[e] : 0.5*g.h[e];
+                x[e] = rng.uniform(lo, g.hi[e] - lo);
+            }
+            const auto st = faceStencil(g, x, d);
+            EXPECT_NEAR(st.interpolate(field.data()), f(x[0], x[1]), 1e-14);
+            double wsum = 0;
+            for (int k = 0; k < st.size; ++k) { EXPECT_GE(st.weight[k], 0.0); wsum += st.weight[k]; }
+            EXPECT_NEAR(wsum, 1.0, 1e-15);
+        }
+    }
+    // a particle resting on the floor (y = r) takes the first internal y-face row's value
+    const std::array<double, 2> floor{0.0437, 0.5e-3};
+    std::vector<double> rows(20*39);
+    for (int j = 0; j < 39; ++j) for (int i = 0; i < 20; ++i) rows[i + 20*j] = j;
+    EXPECT_NEAR(faceStencil(g, floor, 1).interpolate(rows.data()), 0.0, 1e-15);
+    const std::array<double, 2> lid{0.0437, 0.4 - 1e-4};
+    EXPECT_NEAR(faceStencil(g, lid, 1).interpolate(rows.data()), 38.0, 1e-15);
+    // periodic or single-cell directions have no such stencil
+    EXPECT_THROW(faceStencil(FluidGrid<2>({0, 0}, {1, 1}, {4, 4}, {true, false}), floor, 0), Error);
+    EXPECT_THROW(faceStencil(FluidGrid<2>({0, 0}, {1, 1}, {1, 4}), floor, 0), Error);
+}

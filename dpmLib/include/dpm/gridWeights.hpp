@@ -43,6 +43,33 @@ struct InterpolationStencil
 template<int D>
 InterpolationStencil<D> interpolationStencil(const FluidGrid<D>& g, const typename FluidGrid<D>::Point& x);
 
+//- Internal faces normal to direction `normal`: counts per direction (n, with n - 1
+//  along the normal). Face (i, j[, k]) of that set lies at lo + (i + 1) h along the
+//  normal and at the cell centres across; it is numbered i + m0 (j + m1 k).
+template<int D>
+std::array<int, D> internalFaceCounts(const FluidGrid<D>& g, int normal);
+
+//- Stencil of point x over the internal faces normal to `normal` (a staggered grid, as the
+//  thesis's, for face-normal gas velocities): the same products of (1 - f) and f, clamped
+//  to the first and last internal face along the normal, so that nothing lands on a
+//  boundary face (whose value a boundary condition fixes). Throws for a periodic direction
+//  or one with fewer than two cells.
+template<int D>
+InterpolationStencil<D> faceStencil(const FluidGrid<D>& g, const typename FluidGrid<D>::Point& x, int normal);
+
+//- Face stencils of all particles, one set per direction.
+template<int D>
+class FaceWeights
+{
+public:
+    void build(const FluidGrid<D>& g, const typename FluidGrid<D>::Coordinates& r);
+    const InterpolationStencil<D>& at(int normal, std::size_t p) const { return stencil_[normal][p]; }
+    std::size_t size() const { return stencil_[0].size(); }
+
+private:
+    std::array<std::vector<InterpolationStencil<D>>, D> stencil_;
+};
+
 //- Stencils of all particles, made once per step and used both ways: gas values at the
 //  particles (drag, eq. 2.34) and the particles' reaction forces back on the gas (eq. 2.49).
 template<int D>

@@ -26,7 +26,9 @@ add_library(dpm STATIC
     src/particleRun.cpp
     src/particles.cpp
     src/simulation.cpp
+    src/stateFile.cpp
     src/summary.cpp
+    src/timeSeries.cpp
     src/voidFraction.cpp
 )
 target_include_directories(dpm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -16,6 +16,7 @@ set(DPM_UNIT_TESTS
     kineticTheoryTest
     momentumBudgetTest
     particleOutputTest
+    restartTest
 )
 foreach(name ${DPM_UNIT_TESTS})
     add_executable(${name} unit/${name}.cpp)
@@ -146,3 +147,7 @@ set_tests_properties(hardSphereFoam.minimumFluidizationCurve PROPERTIES LABELS "
 # bin/plotBed on a small synthetic case: five PNGs that show the bed; missing data named.
 add_test(NAME plotBedScript COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot/testPlotBed.py)
 set_tests_properties(plotBedScript PROPERTIES LABELS unit)
+# Exact restart: 0 -> 0.004 s straight, and 0 -> 0.002 s then restarted to 0.004 s, end
+# with byte-identical particle state, gas fields and energy-budget rows.
+add_test(NAME hardSphereFoam.restartIdentity COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/restart/restartIdentity.sh)
+set_tests_properties(hardSphereFoam.restartIdentity PROPERTIES LABELS case ENVIRONMENT OMP_NUM_THREADS=1)

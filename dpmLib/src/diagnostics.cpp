@@ -1,34 +1,17 @@
 // Run-time diagnostics: energy budget and flow-structure rows, particle snapshots.
 #include "dpm/diagnostics.hpp"
 #include "dpm/error.hpp"
+#include "dpm/timeSeries.hpp"
 
 #include <filesystem>
 #include <iomanip>
 
 namespace dpm {
 
-namespace {
-
-void openSeries(std::ofstream& os, const std::string& path, const std::vector<std::string>& columns)
-{
-    os.open(path);
-    if (!os) throw Error("cannot write " + path);
-    os << '#';
-    for (const auto& c : columns) os << ' ' << c;
-    os << '\n' << std::setprecision(15);
-}
-
-void writeRow(std::ofstream& os, const std::vector<double>& values)
-{
-    for (std::size_t k = 0; k < values.size(); ++k) os << (k ? " " : "") << values[k];
-    os << '\n';
-}
-
-} // namespace
 
 template<int D>
 Diagnostics<D>::Diagnostics(const DiagnosticsSettings& s, const Simulation<D>& sim,
-                            const FluidGrid<D>* grid, const std::string& dir)
+                            const FluidGrid<D>* grid, const std::string& dir, double restartTime)
 :
     s_(s), sim_(sim), dir_(dir)
 {
@@ -41,21 +24,24 @@ Diagnostics<D>::Diagnostics(const DiagnosticsSettings& s, const Simulation<D>& s
     if (s_.energyBudget)
     {
         budget_ = std::make_unique<EnergyBudget<D>>(sim);
-        openSeries(energyFile_, dir_ + "/energyBudget.dat", EnergyBudget<D>::columns());
+        energyFile_ = openTimeSeries(dir_ + "/energyBudget.dat", EnergyBudget<D>::columns(), restartTime);
     }
     if (s_.flowStructure)
     {
-        openSeries(flowFile_, dir_ + "/flowStructure.dat",
-                   {"time", "theta", "Econv", "Egran", "massCentre", "froudeTheta", "froudeDissipation",
-                    "solidsFractionFluctuation", "collisionFrequency"});
+        flowFile_ = openTimeSeries(dir_ + "/flowStructure.dat",
+                                   {"time", "theta", "Econv", "Egran", "massCentre", "froudeTheta",
+                                    "froudeDissipation", "solidsFractionFluctuation", "collisionFrequency"},
+                                   restartTime);
         startFlow_ = flowStructure(cellMotion(grid_, sim.particles()), sim.particles(), D - 1, grid_.lo[D - 1],
                                    std::abs(sim.settings().gravity[D - 1]));
         startRotational_ = sim.energies().rotational;
         startPotential_ = sim.energies().potential;
         startDissipation_ = sim.stats().dissipation.total();
     }
-    if (s_.particleOutput) series_ = std::make_unique<ParticleSeries>(dir_ + "/particles");
-    sample(nullptr);
+    if (s_.particleOutput)
+        series_ = std::make_unique<ParticleSeries>(dir_ + "/particles", restartTime >= 0,
+                                                   restartTime >= 0 ? restartTime : 0.0);
+    if (restartTime < 0) sample(nullptr);                 // a restart has its rows already
 }
 
 //- Without a gas grid: cells of about 10 diameters over the particle domain.
@@ -94,8 +80,7 @@ void Diagnostics<D>::writeEnergyRow()
 {
     const EnergyBudgetRow r = budget_->now();
     maxClosure_ = std::max(maxClosure_, std::abs(r.closureError));
-    writeRow(energyFile_, EnergyBudget<D>::values(r));
-    energyFile_.flush();
+    writeTimeSeriesRow(energyFile_, EnergyBudget<D>::values(r));
 }
 
 template<int D>
@@ -114,10 +99,9 @@ void Diagnostics<D>::writeFlowRow(const std::vector<double>* voidFraction)
     const long long pp = sim_.stats().particleCollisions;
     lastFrequency_ = dt > 0 && p.size() > 0 ? 2.0*(pp - lastParticleCollisions_)/(dt*p.size()) : 0.0;
     lastParticleCollisions_ = pp;
-    writeRow(flowFile_, {sim_.time(), lastFlow_.theta, lastFlow_.convective, lastFlow_.granular,
-                         lastFlow_.massCentre, lastFlow_.froude, lastFroudeDissipation_, lastFluctuation_,
-                         lastFrequency_});
-    flowFile_.flush();
+    writeTimeSeriesRow(flowFile_, {sim_.time(), lastFlow_.theta, lastFlow_.convective, lastFlow_.granular,
+                                   lastFlow_.massCentre, lastFlow_.froude, lastFroudeDissipation_,
+                                   lastFluctuation_, lastFrequency_});
 }
 
 template<int D>
@@ -148,6 +132,53 @@ void Diagnostics<D>::addTo(Summary& s) const
         s.add("solidsFractionFluctuation", lastFluctuation_);
     }
     if (series_) s.add("particleSnapshots", static_cast<long long>(series_->times().size()));
+}
+
+namespace {
+
+std::vector<double> flowValues(const FlowStructure& f)
+{
+    return {f.theta, f.convective, f.granular, f.massCentre, f.froude};
+}
+
+FlowStructure flowFrom(const std::vector<double>& v, std::size_t at)
+{
+    return {v.at(at), v.at(at + 1), v.at(at + 2), v.at(at + 3), v.at(at + 4)};
+}
+
+} // namespace
+
+template<int D>
+void Diagnostics<D>::save(StateWriter& w) const
+{
+    std::vector<double> v{nextSample_, lastSampleTime_, maxClosure_, static_cast<double>(lastParticleCollisions_),
+                          startRotational_, startPotential_, startDissipation_, lastFroudeDissipation_,
+                          lastFluctuation_, lastFrequency_};
+    for (double x : flowValues(startFlow_)) v.push_back(x);
+    for (double x : flowValues(lastFlow_)) v.push_back(x);
+    w.put("diagnostics.state", v);
+    if (budget_) budget_->save(w);
+}
+
+template<int D>
+void Diagnostics<D>::restore(const StateReader& r)
+{
+    if (!(s_.energyBudget || s_.flowStructure || s_.particleOutput)) return;
+    const std::vector<double> v = r.get("diagnostics.state");
+    if (v.size() != 20) throw Error("state file " + r.path() + ": diagnostics.state of the wrong length");
+    nextSample_ = v[0];
+    lastSampleTime_ = v[1];
+    maxClosure_ = v[2];
+    lastParticleCollisions_ = static_cast<long long>(v[3]);
+    startRotational_ = v[4];
+    startPotential_ = v[5];
+    startDissipation_ = v[6];
+    lastFroudeDissipation_ = v[7];
+    lastFluctuation_ = v[8];
+    lastFrequency_ = v[9];
+    startFlow_ = flowFrom(v, 10);
+    lastFlow_ = flowFrom(v, 15);
+    if (budget_) budget_->restore(r);
 }
 
 template class Diagnostics<2>;

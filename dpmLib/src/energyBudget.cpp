@@ -1,5 +1,6 @@
 // Energy budget of the particle phase: eqs. 2.57-2.64 from force work and dissipation.
 #include "dpm/energyBudget.hpp"
+#include "dpm/error.hpp"
 
 namespace dpm {
 
@@ -81,6 +82,28 @@ std::vector<double> EnergyBudget<D>::values(const EnergyBudgetRow& r)
     return {r.time, r.kinetic, r.rotational, r.potential, r.potentialKicks, d.total(),
             d.particleNormal, d.particleTangential, d.wallNormal, d.wallTangential, r.drag,
             r.buoyancy, r.otherWork, r.closureError, r.splittingError, r.fKin, r.fRot, r.fPot, r.fDsp};
+}
+
+template<int D>
+void EnergyBudget<D>::save(StateWriter& w, const std::string& prefix) const
+{
+    const Dissipation& d = dissipatedStart_;
+    w.put(prefix + "start", {start_.kinetic, start_.rotational, start_.potential, d.particleNormal,
+                             d.particleTangential, d.wallNormal, d.wallTangential, gravityStart_,
+                             dragStart_, buoyancyStart_, otherStart_});
+}
+
+template<int D>
+void EnergyBudget<D>::restore(const StateReader& r, const std::string& prefix)
+{
+    const std::vector<double> v = r.get(prefix + "start");
+    if (v.size() != 11) throw Error("state file " + r.path() + ": " + prefix + "start of the wrong length");
+    start_ = {v[0], v[1], v[2]};
+    dissipatedStart_ = {v[3], v[4], v[5], v[6]};
+    gravityStart_ = v[7];
+    dragStart_ = v[8];
+    buoyancyStart_ = v[9];
+    otherStart_ = v[10];
 }
 
 template class EnergyBudget<2>;

@@ -39,6 +39,7 @@ public:
     void predictAll(double horizon) override;
     void rebuildLists(double time) override;
     const EngineStats& stats() const override { return stats_; }
+    void setStats(const EngineStats& s) override { stats_ = s; }
     double time() const override { return now_; }
     void checkNoOverlap() const override;
 

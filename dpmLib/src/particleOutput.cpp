@@ -1,6 +1,7 @@
 // Particle output: HDF5 snapshots (HDF5 C API) and the XDMF index of a series of them.
 #include "dpm/particleOutput.hpp"
 #include "dpm/error.hpp"
+#include "hdf5Support.hpp"
 
 #include <hdf5.h>
 
@@ -17,50 +18,7 @@ namespace dpm {
 namespace {
 
 namespace fs = std::filesystem;
-
-//- An HDF5 identifier closed when it goes out of scope; close() reports the status.
-class Handle
-{
-public:
-    using Closer = herr_t (*)(hid_t);
-    Handle(hid_t id, Closer closer) : id_(id), closer_(closer) {}
-    Handle(const Handle&) = delete;
-    Handle& operator=(const Handle&) = delete;
-    ~Handle() { if (id_ >= 0) closer_(id_); }
-    hid_t get() const { return id_; }
-    herr_t close() { const herr_t s = closer_(id_); id_ = -1; return s; }
-
-private:
-    hid_t id_;
-    Closer closer_;
-};
-
-//- Turns off HDF5's printing of its error stack (errors become dpm::Error) while alive.
-class QuietHdf5
-{
-public:
-    QuietHdf5() { H5Eget_auto2(H5E_DEFAULT, &func_, &data_); H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
-    QuietHdf5(const QuietHdf5&) = delete;
-    QuietHdf5& operator=(const QuietHdf5&) = delete;
-    ~QuietHdf5() { H5Eset_auto2(H5E_DEFAULT, func_, data_); }
-
-private:
-    H5E_auto2_t func_ = nullptr;
-    void* data_ = nullptr;
-};
-
-//- The innermost (most specific) message on HDF5's current error stack.
-std::string hdf5Reason()
-{
-    std::string reason;
-    auto innermost = [](unsigned n, const H5E_error2_t* e, void* out) -> herr_t
-    {
-        if (n == 0 && e->desc) *static_cast<std::string*>(out) = e->desc;
-        return 0;
-    };
-    H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, innermost, &reason);
-    return reason.empty() ? "" : " (" + reason + ")";
-}
+using namespace hdf5;
 
 //- `status` unless it is negative (HDF5's failure), then a dpm::Error naming the file.
 template<class T>
@@ -70,13 +28,6 @@ T checked(T status, const std::string& file, const std::string& what)
     return status;
 }
 
-//- Rename `from` to `to`, replacing `to` (atomic on one file system).
-void renameOver(const fs::path& from, const fs::path& to)
-{
-    std::error_code ec;
-    fs::rename(from, to, ec);
-    if (ec) throw Error("cannot rename " + from.string() + " to " + to.string() + ": " + ec.message());
-}
 
 //- File (little endian, portable) and memory types of the values written.
 std::pair<hid_t, hid_t> hdf5Types(const double*) { return {H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE}; }
@@ -220,7 +171,7 @@ void writeParticlesHDF5(const std::string& file, const ParticleStore<D>& p, doub
     }
 }
 
-ParticleSeries::ParticleSeries(const std::filesystem::path& dir, bool append) : dir_(dir)
+ParticleSeries::ParticleSeries(const std::filesystem::path& dir, bool append, double keepUpTo) : dir_(dir)
 {
     std::error_code ec;
     fs::create_directories(dir_, ec);
@@ -228,6 +179,7 @@ ParticleSeries::ParticleSeries(const std::filesystem::path& dir, bool append) : 
         throw Error("cannot create the particle output directory " + dir_.string()
                     + (ec ? ": " + ec.message() : ""));
     if (append && fs::exists(dir_/indexName)) readIndex();
+    while (!entries_.empty() && entries_.back().time > keepUpTo) entries_.pop_back();
 }
 
 std::string ParticleSeries::snapshotName(std::size_t k)

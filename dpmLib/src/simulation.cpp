@@ -132,6 +132,96 @@ EnergySnapshot Simulation<D>::energies() const
     return e;
 }
 
+namespace {
+
+std::vector<double> statsValues(const EngineStats& st)
+{
+    std::vector<double> v{static_cast<double>(st.particleCollisions), static_cast<double>(st.wallCollisions),
+        static_cast<double>(st.staleEvents), static_cast<double>(st.listBuilds),
+        static_cast<double>(st.forcedListBuilds), static_cast<double>(st.steps),
+        static_cast<double>(st.maxCollisionsInStep), static_cast<double>(st.pairPredictions),
+        st.predictSeconds, st.listSeconds, st.eventSeconds, st.dissipation.particleNormal,
+        st.dissipation.particleTangential, st.dissipation.wallNormal, st.dissipation.wallTangential};
+    for (const auto& w : st.wallImpulse) v.insert(v.end(), w.begin(), w.end());
+    return v;
+}
+
+EngineStats statsFrom(const std::vector<double>& v)
+{
+    if (v.size() != 15 + 18) throw Error("state file: engine statistics of the wrong length");
+    EngineStats st;
+    auto n = [&](int k) { return static_cast<std::int64_t>(v[k]); };
+    st.particleCollisions = n(0); st.wallCollisions = n(1); st.staleEvents = n(2);
+    st.listBuilds = n(3); st.forcedListBuilds = n(4); st.steps = n(5);
+    st.maxCollisionsInStep = n(6); st.pairPredictions = n(7);
+    st.predictSeconds = v[8]; st.listSeconds = v[9]; st.eventSeconds = v[10];
+    st.dissipation = {v[11], v[12], v[13], v[14]};
+    for (int w = 0; w < 6; ++w) for (int k = 0; k < 3; ++k) st.wallImpulse[w][k] = v[15 + 3*w + k];
+    return st;
+}
+
+} // namespace
+
+template<int D>
+void Simulation<D>::save(StateWriter& w, const std::string& prefix) const
+{
+    for (int d = 0; d < D; ++d)
+    {
+        w.put(prefix + "r" + std::to_string(d), p_.r[d]);
+        w.put(prefix + "v" + std::to_string(d), p_.v[d]);
+    }
+    for (std::size_t k = 0; k < p_.omega.size(); ++k) w.put(prefix + "omega" + std::to_string(k), p_.omega[k]);
+    w.put(prefix + "radius", p_.radius);
+    w.put(prefix + "mass", p_.mass);
+    w.put(prefix + "invMass", p_.invMass);
+    w.put(prefix + "inertia", p_.inertia);
+    w.put(prefix + "t", p_.t);
+    w.putInts(prefix + "id", p_.id);
+    w.putInts(prefix + "species", std::vector<std::int64_t>(p_.species.begin(), p_.species.end()));
+    w.put(prefix + "clock", {startTime_, static_cast<double>(steps_), time_, externalWork_,
+                             p_.rotating ? 1.0 : 0.0});
+    w.put(prefix + "engine", statsValues(engine_->stats()));
+    std::vector<double> totals;
+    for (const KickResult& k : forceTotals_) { totals.push_back(k.work); totals.insert(totals.end(), k.impulse.begin(), k.impulse.end()); }
+    w.put(prefix + "forces", totals);
+}
+
+template<int D>
+void Simulation<D>::restore(const StateReader& r, const std::string& prefix)
+{
+    const std::vector<double> clock = r.get(prefix + "clock");
+    if (clock.size() != 5) throw Error("state file " + r.path() + ": " + prefix + "clock of the wrong length");
+    ParticleStore<D> p;
+    p.radius = r.get(prefix + "radius");
+    for (int d = 0; d < D; ++d)
+    {
+        p.r[d] = r.get(prefix + "r" + std::to_string(d));
+        p.v[d] = r.get(prefix + "v" + std::to_string(d));
+    }
+    p.mass = r.get(prefix + "mass");
+    p.invMass = r.get(prefix + "invMass");
+    p.inertia = r.get(prefix + "inertia");
+    p.t = r.get(prefix + "t");
+    p.id = r.ints(prefix + "id");
+    for (std::int64_t s : r.ints(prefix + "species")) p.species.push_back(static_cast<int>(s));
+    p.rotating = clock[4] != 0;
+    for (std::size_t k = 0; k < p.omega.size(); ++k)
+        p.omega[k] = p.rotating ? r.get(prefix + "omega" + std::to_string(k)) : std::vector<double>{};
+    const std::vector<double> totals = r.get(prefix + "forces");
+    if (totals.size() != 4*forces_.size())
+        throw Error("state file " + r.path() + ": saved with another set of external forces");
+    p_ = std::move(p);
+    validateParticles(p_, Box<D>(s_.domain), "restart particles");
+    startTime_ = clock[0];
+    steps_ = static_cast<long>(clock[1]);
+    time_ = clock[2];
+    externalWork_ = clock[3];
+    for (std::size_t k = 0; k < forces_.size(); ++k)
+        forceTotals_[k] = {totals[4*k], {totals[4*k + 1], totals[4*k + 2], totals[4*k + 3]}};
+    engine_ = makeEventEngine<D>(p_, s_, time_);
+    engine_->setStats(statsFrom(r.get(prefix + "engine")));
+}
+
 template class Simulation<2>;
 template class Simulation<3>;
 

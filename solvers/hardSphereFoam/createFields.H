@@ -34,17 +34,26 @@ dpmCoupling particles(mesh, g, faceMomentum);
 const dimensionedScalar rho("rho", dimDensity, particles.gasDensity());
 const dimensionedScalar nu("nu", dimViscosity, particles.gasViscosity()/particles.gasDensity());
 
+// Read on a restart: the first step's d(alpha)/dt needs the void fraction the last step used
 volScalarField alpha
 (
-    IOobject("alpha", runTime.timeName(), mesh, IOobject::NO_READ, IOobject::AUTO_WRITE),
+    IOobject("alpha", runTime.timeName(), mesh, IOobject::READ_IF_PRESENT, IOobject::AUTO_WRITE),
     mesh,
     dimensionedScalar("one", dimless, 1.0),
     zeroGradientFvPatchScalarField::typeName
 );
-particles.voidFraction(alpha);
+if (!particles.restarted())
+{
+    particles.voidFraction(alpha);
+}
 
 surfaceScalarField alphaf("alphaf", fvc::interpolate(alpha));
-surfaceScalarField alphaPhi("alphaPhi", alphaf*phi);
+// Superficial flux; read on a restart (the face form's particles see the last one)
+surfaceScalarField alphaPhi
+(
+    IOobject("alphaPhi", runTime.timeName(), mesh, IOobject::READ_IF_PRESENT, IOobject::AUTO_WRITE),
+    alphaf*phi
+);
 
 // Drag per unit volume, sum over particles of Vp beta/(1 - eps) (eq. 2.34):
 // implicit coefficient K and explicit part K Up, both divided by rho below.
@@ -76,4 +85,9 @@ surfaceScalarField dragKUpf
     dimensionedScalar(dimDensity*dimVelocity/dimTime, Zero)
 );
 dragKUpf.setOriented();     // a face-normal component, like a flux
+
+// Old-time levels from the start, so that a restarted run has the same d/dt terms in its
+// first step as an uninterrupted one
+alpha.oldTime();
+U.oldTime();
 phi.oldTime();

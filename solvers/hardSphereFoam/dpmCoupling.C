@@ -22,6 +22,8 @@
 #include "dpm/momentumBudget.hpp"
 #include "dpm/particleRun.hpp"
 #include "dpm/simulation.hpp"
+#include "dpm/stateFile.hpp"
+#include "dpm/timeSeries.hpp"
 #include "dpm/summary.hpp"
 #include "dpm/voidFraction.hpp"
 
@@ -47,6 +49,7 @@ public:
     virtual void evolve(const volVectorField& U, const volScalarField& p, const surfaceScalarField& alphaPhi) = 0;
     virtual void write() = 0;
     virtual void writeSummary() const = 0;
+    virtual bool restarted() const = 0;
 };
 
 namespace
@@ -180,6 +183,7 @@ public:
     void evolve(const volVectorField& U, const volScalarField& p, const surfaceScalarField& alphaPhi) override;
     void write() override;
     void writeSummary() const override;
+    bool restarted() const override { return restartTime_ >= 0; }
 
 private:
     void readCoupling(const dictionary& dict);
@@ -251,7 +255,12 @@ private:
     std::vector<double> bedCellVoidFraction_;     // void fraction, drag coefficients, particle forces
     dpm::RunStart start_;
     clockTime clock_;
-    std::unique_ptr<OFstream> dpFile_, exchangeFile_, forceFile_;
+    std::ofstream dpFile_, exchangeFile_, forceFile_;
+    //- Restart: the time and state file the run continues from (-1: a new run).
+    double restartTime_ = -1;
+    fileName stateFile(const Time& t) const { return t.timePath()/"uniform"/"dpmState.h5"; }
+    void saveState() const;
+    void restoreState();
     dpm::MomentumSnapshot lastSnapshot_, statisticsSnapshot_;
     bool statisticsStarted_ = false;
     //- Vertical -sum over cells of (1 - eps) V grad p: the pressure force the particles
@@ -283,6 +292,7 @@ phaseOf<D>::phaseOf(const fvMesh& mesh, const IOdictionary& props, const vector&
     grid_(meshGrid<D>(mesh)),
     faceMomentum_(faceMomentum)
 {
+    if (isFile(stateFile(mesh.time()))) restartTime_ = mesh.time().value();
     gas = gp;
     for (int d = 0; d < D; ++d)
     {
@@ -333,15 +343,21 @@ phaseOf<D>::phaseOf(const fvMesh& mesh, const IOdictionary& props, const vector&
         << ", inlet superficial velocity " << superficialVelocity() << " m/s" << nl
         << "Buoyant weight per area: " << buoyantWeightPerArea_ << " Pa" << endl;
     mkDir(mesh.time().globalPath()/"postProcessing");
-    dpFile_ = std::make_unique<OFstream>(mesh.time().globalPath()/"postProcessing"/"bedPressureDrop.dat");
-    *dpFile_ << "# time pressureDrop runningMean runningStd superficialVelocity ergunFixedBed" << endl;
-    exchangeFile_ = std::make_unique<OFstream>(mesh.time().globalPath()/"postProcessing"/"momentumExchange.dat");
-    *exchangeFile_ << "# time gasLoss(x y[ z]) particleGain(x y[ z]) relativeDifference" << endl;
-    forceFile_ = std::make_unique<OFstream>(mesh.time().globalPath()/"postProcessing"/"particleForceBalance.dat");
-    *forceFile_ << "# time";
-    for (const std::string& name : sim_->forceNames()) *forceFile_ << ' ' << name.c_str();
-    *forceFile_ << " floor lid sideWalls momentumRate residual cellPressureForce pressureDropForce"
-                << " (N, vertical components, means over the step)" << endl;
+    const fileName dir(mesh.time().globalPath()/"postProcessing");
+    dpFile_ = dpm::openTimeSeries(dir/"bedPressureDrop.dat",
+        {"time", "pressureDrop", "runningMean", "runningStd", "superficialVelocity", "ergunFixedBed"}, restartTime_);
+    std::vector<std::string> exchange{"time"};
+    for (const char* part : {"gasLoss", "particleGain"})
+        for (int d = 0; d < D; ++d) exchange.push_back(std::string(part) + "XYZ"[d]);
+    exchange.push_back("relativeDifference");
+    exchangeFile_ = dpm::openTimeSeries(dir/"momentumExchange.dat", exchange, restartTime_);
+    // N, vertical components, means over the step
+    std::vector<std::string> forces{"time"};
+    for (const std::string& name : sim_->forceNames()) forces.push_back(name);
+    for (const char* c : {"floor", "lid", "sideWalls", "momentumRate", "residual", "cellPressureForce", "pressureDropForce"})
+        forces.push_back(c);
+    forceFile_ = dpm::openTimeSeries(dir/"particleForceBalance.dat", forces, restartTime_);
+    if (restartTime_ >= 0) restoreState();
 }
 
 template<int D>
@@ -352,7 +368,7 @@ void phaseOf<D>::startDiagnostics(const IOdictionary& props)
     {
         diagnostics_ = std::make_unique<dpm::Diagnostics<D>>
         (
-            ds, *sim_, &grid_, mesh_.time().globalPath()/"postProcessing"
+            ds, *sim_, &grid_, mesh_.time().globalPath()/"postProcessing", restartTime_
         );
     }
     catch (const dpm::Error& e)
@@ -1019,13 +1035,14 @@ void phaseOf<D>::writeForceBalance()
         if (statisticsStart_ > 0) measureBed("at statisticsStartTime");   // the settled bed
     }
     const int up = D - 1;
-    *forceFile_ << mesh_.time().value();
-    for (const auto& f : b.forces) *forceFile_ << ' ' << f.second[up];
+    std::vector<double> row{mesh_.time().value()};
+    for (const auto& f : b.forces) row.push_back(f.second[up]);
     double sides = 0;
     for (int d = 0; d < up; ++d) sides += b.wallsNormalTo(d)[up];
-    *forceFile_ << ' ' << b.walls[2*up][up] << ' ' << b.walls[2*up + 1][up] << ' ' << sides
-                << ' ' << b.momentumRate[up] << ' ' << b.residual[up] << ' ' << cellPressureForce_
-                << ' ' << dp_*bottomArea_ << endl;
+    for (double x : {b.walls[2*up][up], b.walls[2*up + 1][up], sides, b.momentumRate[up], b.residual[up],
+                     cellPressureForce_, dp_*bottomArea_})
+        row.push_back(x);
+    dpm::writeTimeSeriesRow(forceFile_, row);
 }
 
 template<int D>
@@ -1043,14 +1060,103 @@ void phaseOf<D>::write()
     }
     const double mean = dpSum_/std::max(nDp_, 1L);
     const double var = std::max(dpSum2_/std::max(nDp_, 1L) - mean*mean, 0.0);
-    *dpFile_ << mesh_.time().value() << ' ' << dp_ << ' ' << mean << ' ' << std::sqrt(var)
-             << ' ' << superficialVelocity() << ' ' << ergunBedPressureDrop() << endl;
-    *exchangeFile_ << mesh_.time().value();
-    for (int d = 0; d < D; ++d) *exchangeFile_ << ' ' << gasLoss_[d];
-    for (int d = 0; d < D; ++d) *exchangeFile_ << ' ' << particleGain_[d];
+    dpm::writeTimeSeriesRow(dpFile_, {mesh_.time().value(), dp_, mean, std::sqrt(var), superficialVelocity(),
+                                      ergunBedPressureDrop()});
+    std::vector<double> row{mesh_.time().value()};
+    for (int d = 0; d < D; ++d) row.push_back(gasLoss_[d]);
+    for (int d = 0; d < D; ++d) row.push_back(particleGain_[d]);
     double m = 0, e = 0;
     for (int d = 0; d < D; ++d) { m += sqr(particleGain_[d]); e += sqr(gasLoss_[d] - particleGain_[d]); }
-    *exchangeFile_ << ' ' << (m > 0 ? std::sqrt(e/m) : 0.0) << endl;
+    row.push_back(m > 0 ? std::sqrt(e/m) : 0.0);
+    dpm::writeTimeSeriesRow(exchangeFile_, row);
+    if (mesh_.time().writeTime()) saveState();
+}
+
+namespace
+{
+
+std::vector<double> flatten(const dpm::MomentumSnapshot& s)
+{
+    std::vector<double> v{s.time};
+    v.insert(v.end(), s.momentum.begin(), s.momentum.end());
+    for (const auto& w : s.walls) v.insert(v.end(), w.begin(), w.end());
+    for (const auto& f : s.forces) v.insert(v.end(), f.second.begin(), f.second.end());
+    return v;
+}
+
+//- The inverse of flatten, with the force names of `like`.
+dpm::MomentumSnapshot unflatten(const std::vector<double>& v, const dpm::MomentumSnapshot& like)
+{
+    if (v.size() != 1 + 3 + 18 + 3*like.forces.size()) throw dpm::Error("state file: a momentum snapshot of the wrong length");
+    dpm::MomentumSnapshot s = like;
+    std::size_t k = 0;
+    s.time = v[k++];
+    for (double& x : s.momentum) x = v[k++];
+    for (auto& w : s.walls) for (double& x : w) x = v[k++];
+    for (auto& f : s.forces) for (double& x : f.second) x = v[k++];
+    return s;
+}
+
+} // End anonymous namespace
+
+//- <time>/uniform/dpmState.h5: the particle simulation, the diagnostics and what the
+//  coupling accumulates, so that a restart from this write time continues bit-identically.
+template<int D>
+void phaseOf<D>::saveState() const
+{
+    const fileName file = stateFile(mesh_.time());
+    mkDir(file.path());
+    try
+    {
+        dpm::StateWriter w(file);
+        sim_->save(w);
+        diagnostics_->save(w);
+        w.put("coupling.statistics", {dpSum_, dpSum2_, static_cast<double>(nDp_), maxExchangeError_,
+                                      statisticsStarted_ ? 1.0 : 0.0, dp_, bedHeight_, bedVoidFraction_,
+                                      uMfBed_, uMfLayered_});
+        w.put("coupling.bedCellVoidFraction", bedCellVoidFraction_);
+        w.put("coupling.statisticsSnapshot", flatten(statisticsSnapshot_));
+        w.put("coupling.lastSnapshot", flatten(lastSnapshot_));
+        w.commit();
+    }
+    catch (const dpm::Error& e)
+    {
+        fatal(e.what());
+    }
+}
+
+template<int D>
+void phaseOf<D>::restoreState()
+{
+    try
+    {
+        const dpm::StateReader r(stateFile(mesh_.time()));
+        sim_->restore(r);
+        diagnostics_->restore(r);
+        const std::vector<double> c = r.get("coupling.statistics");
+        if (c.size() != 10) throw dpm::Error("state file: coupling.statistics of the wrong length");
+        dpSum_ = c[0];
+        dpSum2_ = c[1];
+        nDp_ = static_cast<long>(c[2]);
+        maxExchangeError_ = c[3];
+        statisticsStarted_ = c[4] != 0;
+        dp_ = c[5];
+        bedHeight_ = c[6];
+        bedVoidFraction_ = c[7];
+        uMfBed_ = c[8];
+        uMfLayered_ = c[9];
+        bedCellVoidFraction_ = r.get("coupling.bedCellVoidFraction");
+        const dpm::MomentumSnapshot like = dpm::momentumSnapshot(*sim_);
+        statisticsSnapshot_ = unflatten(r.get("coupling.statisticsSnapshot"), like);
+        lastSnapshot_ = unflatten(r.get("coupling.lastSnapshot"), like);
+        start_ = dpm::RunStart{sim_->energies(), 0.0, sim_->time()};
+    }
+    catch (const dpm::Error& e)
+    {
+        fatal(std::string(e.what()) + " (restart from " + stateFile(mesh_.time()) + ")");
+    }
+    Info<< "Restarted the particles from " << stateFile(mesh_.time()) << ": "
+        << label(sim_->particles().size()) << " particles at t = " << sim_->time() << " s" << endl;
 }
 
 //- Layer means of the void fraction along the vertical (last) direction.
@@ -1199,5 +1305,6 @@ void dpmCoupling::evolve(const volVectorField& U, const volScalarField& p, const
 { phase_->evolve(U, p, alphaPhi); }
 void dpmCoupling::write() { phase_->write(); }
 void dpmCoupling::writeSummary() const { phase_->writeSummary(); }
+bool dpmCoupling::restarted() const { return phase_->restarted(); }
 
 } // End namespace Foam

@@ -80,6 +80,9 @@ public:
     //- postProcessing/summary.json.
     void writeSummary() const;
 
+    //- Whether the run continues from <startTime>/uniform/dpmState.h5 (an exact restart).
+    bool restarted() const;
+
 private:
 
     std::unique_ptr<phase> phase_;

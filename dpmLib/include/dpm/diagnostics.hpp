@@ -28,9 +28,10 @@ class Diagnostics
 {
 public:
     //- `grid` (may be null for runs without gas) defines the cells of the flow-structure
-    //  measures; `dir` is the postProcessing directory (created).
+    //  measures; `dir` is the postProcessing directory (created). A restart passes the
+    //  restart time (the files keep their rows up to it), then calls restore().
     Diagnostics(const DiagnosticsSettings& s, const Simulation<D>& sim, const FluidGrid<D>* grid,
-                const std::string& dir);
+                const std::string& dir, double restartTime = -1);
 
     //- After every step; `voidFraction` per cell (may be null).
     void sample(const std::vector<double>* voidFraction);
@@ -38,6 +39,9 @@ public:
     void writeParticles();
     //- Final values into the run summary.
     void addTo(Summary& s) const;
+    //- Accumulated state for an exact restart.
+    void save(StateWriter& w) const;
+    void restore(const StateReader& r);
 
 private:
     void writeEnergyRow();

@@ -40,6 +40,9 @@ public:
     //- Column names of row(), for a .dat header.
     static std::vector<std::string> columns();
     static std::vector<double> values(const EnergyBudgetRow& r);
+    //- The start values the budget is measured from (restart).
+    void save(StateWriter& w, const std::string& prefix = "energyBudget.") const;
+    void restore(const StateReader& r, const std::string& prefix = "energyBudget.");
 
 private:
     const Simulation<D>& sim_;

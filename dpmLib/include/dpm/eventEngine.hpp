@@ -26,6 +26,8 @@ public:
     virtual void predictAll(double horizon) = 0;
     virtual void rebuildLists(double time) = 0;
     virtual const EngineStats& stats() const = 0;
+    //- Counters and accumulated dissipation carried over from a saved run (restart).
+    virtual void setStats(const EngineStats& s) = 0;
     virtual double time() const = 0;
     //- Check no two particles overlap (brute force over the lists): throws if any do.
     virtual void checkNoOverlap() const = 0;

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -28,7 +29,10 @@ public:
     //- Create `dir` if missing. With `append`, continue the series of an existing
     //  particles.xdmf (restart): its entries are kept and k goes on after them.
     //  Without, the series starts at k = 0; no file is deleted.
-    explicit ParticleSeries(const std::filesystem::path& dir, bool append = false);
+    //  With append, entries later than `keepUpTo` are dropped (a restart from an earlier
+    //  write time overwrites them).
+    explicit ParticleSeries(const std::filesystem::path& dir, bool append = false,
+                            double keepUpTo = std::numeric_limits<double>::infinity());
 
     //- Write the next snapshot and rewrite particles.xdmf listing every snapshot so far.
     template<int D>

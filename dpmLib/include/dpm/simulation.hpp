@@ -5,6 +5,7 @@
 #include "dpm/initialParticles.hpp"
 #include "dpm/particles.hpp"
 #include "dpm/settings.hpp"
+#include "dpm/stateFile.hpp"
 
 #include <memory>
 #include <string>
@@ -45,6 +46,13 @@ public:
     //- Names of the external forces, in the order they are applied.
     std::vector<std::string> forceNames() const;
     EnergySnapshot energies() const;
+    //- Everything a restart needs to continue bit-identically: particles, clock (start
+    //  time and step count), engine counters and dissipation, work and impulse of each
+    //  force. Names start with `prefix`.
+    void save(StateWriter& w, const std::string& prefix = "sim.") const;
+    //- Replace the state by a saved one (same settings and forces added in the same
+    //  order); the engine is rebuilt around the restored particles.
+    void restore(const StateReader& r, const std::string& prefix = "sim.");
     //- Add a force applied with the others at the start of every step; returns it.
     ExternalForce<D>& addForce(std::unique_ptr<ExternalForce<D>> force);
 

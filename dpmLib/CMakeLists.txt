@@ -1,5 +1,6 @@
 # dpmLib: plain C++17 hard-sphere particle library (no OpenFOAM inside).
 add_library(dpm STATIC
+    src/cellAverages.cpp
     src/collision.cpp
     src/drag/beetstra.cpp
     src/drag/diFelice.cpp
@@ -25,10 +26,12 @@ add_library(dpm STATIC
     src/particleOutput.cpp
     src/particleRun.cpp
     src/particles.cpp
+    src/probes.cpp
     src/simulation.cpp
     src/stateFile.cpp
     src/summary.cpp
     src/timeSeries.cpp
+    src/tracers.cpp
     src/voidFraction.cpp
 )
 target_include_directories(dpm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -119,7 +119,16 @@ case_test(hardSphereFoam.bubblingBedFirstSteps bubblingBed ${HSF}+${PLOT} ok
     --check "abs(s['forceBalanceResidual']) < 1e-12"
     --check "s['energy_maxClosureError'] < 1e-9 and s['energy_Edrag'] != 0 and s['energy_Ebuoy'] != 0"
     --check "s['particleSnapshots'] == 2 and s['granularTemperature'] > 0"
+    --check "s['tracerSamples'] > 0 and -1 <= s['tracerPearsonAccelerationVoidFraction'] <= 1"
+    --check "0 < s['probe0MeanVoidFraction'] < 1 and __import__('os').path.isfile('0.01/alphaMean')"
     --check "all(__import__('os').path.getsize('postProcessing/' + f + '.png') > 10000 for f in ('particles', 'voidFraction', 'pressureDrop', 'energyFractions', 'granularTemperature'))")
+# A probe outside the mesh and a tracer id no particle has are refused before the run.
+case_test(hardSphereFoam.probeOutsideMesh bubblingBed ${HSF} fail
+    --edit "s/(0.05 0.05 0) (0.05 0.1 0)/(0.05 0.5 0) (0.05 0.1 0)/" constant/dpmProperties
+    --log "probe 0 at .* is outside the mesh")
+case_test(hardSphereFoam.unknownTracer bubblingBed ${HSF} fail
+    --edit "s/tracers         (0 4000 8000 12000)/tracers (0 16000)/" constant/dpmProperties
+    --log "tracer id 16000 is not a particle")
 # An unknown diagnostic is refused before the run starts.
 case_test(hardSphereFoam.unknownDiagnostic bubblingBed ${HSF} fail
     --edit "s/    energyBudget    yes@SEMI@/    energyBalance yes@SEMI@/" constant/dpmProperties

@@ -16,7 +16,9 @@ Diagnostics<D>::Diagnostics(const DiagnosticsSettings& s, const Simulation<D>& s
     s_(s), sim_(sim), dir_(dir)
 {
     if (s_.sampleInterval < 0) throw Error("diagnostics: sampleInterval must be >= 0");
-    if (!(s_.energyBudget || s_.flowStructure || s_.particleOutput)) return;
+    if (!s_.any()) return;
+    if (!grid && (!s_.probes.empty() || !s_.tracers.empty()))
+        throw Error("diagnostics: probes and tracers need the gas void fraction (hardSphereFoam)");
     std::filesystem::create_directories(dir_);
     grid_ = grid ? *grid : cellsForMeasures();
     nextSample_ = lastSampleTime_ = sim.time();
@@ -38,6 +40,10 @@ Diagnostics<D>::Diagnostics(const DiagnosticsSettings& s, const Simulation<D>& s
         startPotential_ = sim.energies().potential;
         startDissipation_ = sim.stats().dissipation.total();
     }
+    if (!s_.probes.empty())
+        probes_ = std::make_unique<VoidFractionProbes<D>>(grid_, s_.probes, s_.histogramBins, dir_, restartTime);
+    if (!s_.tracers.empty())
+        tracers_ = std::make_unique<Tracers<D>>(grid_, sim.particles(), s_.tracers, dir_, restartTime);
     if (s_.particleOutput)
         series_ = std::make_unique<ParticleSeries>(dir_ + "/particles", restartTime >= 0,
                                                    restartTime >= 0 ? restartTime : 0.0);
@@ -66,12 +72,14 @@ FluidGrid<D> Diagnostics<D>::cellsForMeasures() const
 template<int D>
 void Diagnostics<D>::sample(const std::vector<double>* voidFraction)
 {
-    if (!(s_.energyBudget || s_.flowStructure)) return;
+    if (!(s_.energyBudget || s_.flowStructure || probes_ || tracers_)) return;
     const double t = sim_.time();
     if (t + 1e-9*sim_.settings().deltaT < nextSample_) return;
     nextSample_ = t + s_.sampleInterval;
     if (s_.energyBudget) writeEnergyRow();
     if (s_.flowStructure) writeFlowRow(voidFraction);
+    if (voidFraction && probes_) probes_->sample(t, *voidFraction);
+    if (voidFraction && tracers_) tracers_->sample(t, sim_.particles(), *voidFraction);
     lastSampleTime_ = t;
 }
 
@@ -132,6 +140,8 @@ void Diagnostics<D>::addTo(Summary& s) const
         s.add("solidsFractionFluctuation", lastFluctuation_);
     }
     if (series_) s.add("particleSnapshots", static_cast<long long>(series_->times().size()));
+    if (probes_) probes_->finish(s);
+    if (tracers_) tracers_->finish(s);
 }
 
 namespace {
@@ -158,12 +168,14 @@ void Diagnostics<D>::save(StateWriter& w) const
     for (double x : flowValues(lastFlow_)) v.push_back(x);
     w.put("diagnostics.state", v);
     if (budget_) budget_->save(w);
+    if (probes_) probes_->save(w);
+    if (tracers_) tracers_->save(w);
 }
 
 template<int D>
 void Diagnostics<D>::restore(const StateReader& r)
 {
-    if (!(s_.energyBudget || s_.flowStructure || s_.particleOutput)) return;
+    if (!s_.any()) return;
     const std::vector<double> v = r.get("diagnostics.state");
     if (v.size() != 20) throw Error("state file " + r.path() + ": diagnostics.state of the wrong length");
     nextSample_ = v[0];
@@ -179,6 +191,8 @@ void Diagnostics<D>::restore(const StateReader& r)
     startFlow_ = flowFrom(v, 10);
     lastFlow_ = flowFrom(v, 15);
     if (budget_) budget_->restore(r);
+    if (probes_) probes_->restore(r);
+    if (tracers_) tracers_->restore(r);
 }
 
 template class Diagnostics<2>;

@@ -190,7 +190,8 @@ dpm::DiagnosticsSettings Foam::dpmDictionary::readDiagnostics
 )
 {
     const dictionary& dict = dpmProperties.subOrEmptyDict("diagnostics");
-    wordList allowed({"energyBudget", "flowStructure", "particleOutput", "sampleInterval"});
+    wordList allowed({"energyBudget", "flowStructure", "particleOutput", "sampleInterval", "probes",
+                      "histogramBins", "tracers"});
     allowed.append(extraSwitches);
     checkKeywords(dict, allowed);
     dpm::DiagnosticsSettings d;
@@ -198,6 +199,9 @@ dpm::DiagnosticsSettings Foam::dpmDictionary::readDiagnostics
     d.flowStructure = dict.getOrDefault<Switch>("flowStructure", false);
     d.particleOutput = dict.getOrDefault<Switch>("particleOutput", false);
     d.sampleInterval = readInRange(dict, "sampleInterval", 0, GREAT, 0, false);
+    for (const vector& x : dict.getOrDefault<vectorList>("probes", vectorList())) d.probes.push_back(toArray(x));
+    d.histogramBins = static_cast<int>(readInRange(dict, "histogramBins", 2, 100000, 50, false));
+    for (const label id : dict.getOrDefault<labelList>("tracers", labelList())) d.tracers.push_back(id);
     return d;
 }
 

@@ -13,6 +13,7 @@
 #include <chrono>
 #include <numeric>
 
+#include "dpm/cellAverages.hpp"
 #include "dpm/diagnostics.hpp"
 #include "dpm/drag/dragLaw.hpp"
 #include "dpm/error.hpp"
@@ -269,6 +270,12 @@ private:
     std::unique_ptr<dpm::Diagnostics<D>> diagnostics_;
     std::unique_ptr<volScalarField> theta_, solidsFraction_;
     std::unique_ptr<volVectorField> Us_;
+    // time averages from statisticsStartTime (diagnostics timeAverages on)
+    std::unique_ptr<dpm::CellAverages> averages_;
+    std::vector<std::unique_ptr<volScalarField>> meanScalars_;   // alpha p solidsFraction Theta
+    std::vector<std::unique_ptr<volVectorField>> meanVectors_;   // U Us
+    void accumulateAverages(const volVectorField& U, const volScalarField& p);
+    void updateAverageFields();
     // face-momentum form
     bool faceMomentum_ = false;
     dpm::FaceWeights<D> faceWeights_;
@@ -363,7 +370,7 @@ phaseOf<D>::phaseOf(const fvMesh& mesh, const IOdictionary& props, const vector&
 template<int D>
 void phaseOf<D>::startDiagnostics(const IOdictionary& props)
 {
-    const dpm::DiagnosticsSettings ds = dpmDictionary::readDiagnostics(props, {"particleFields"});
+    const dpm::DiagnosticsSettings ds = dpmDictionary::readDiagnostics(props, {"particleFields", "timeAverages"});
     try
     {
         diagnostics_ = std::make_unique<dpm::Diagnostics<D>>
@@ -375,11 +382,21 @@ void phaseOf<D>::startDiagnostics(const IOdictionary& props)
     {
         fatal(std::string(e.what()) + " (diagnostics in constant/dpmProperties)");
     }
-    if (!props.subOrEmptyDict("diagnostics").getOrDefault<Switch>("particleFields", false)) return;
     auto io = [&](const word& name)
     {
         return IOobject(name, mesh_.time().timeName(), mesh_, IOobject::NO_READ, IOobject::AUTO_WRITE);
     };
+    if (props.subOrEmptyDict("diagnostics").getOrDefault<Switch>("timeAverages", false))
+    {
+        averages_ = std::make_unique<dpm::CellAverages>();
+        for (const char* n : {"alphaMean", "pMean", "solidsFractionMean", "ThetaMean"})
+            meanScalars_.push_back(std::make_unique<volScalarField>(io(n), mesh_, dimensionedScalar(dimless, Zero)));
+        for (const char* n : {"UMean", "UsMean"})
+            meanVectors_.push_back(std::make_unique<volVectorField>(io(n), mesh_, dimensionedVector(dimVelocity, Zero)));
+        meanScalars_[1]->dimensions().reset(dimPressure);
+        meanScalars_[3]->dimensions().reset(sqr(dimVelocity));
+    }
+    if (!props.subOrEmptyDict("diagnostics").getOrDefault<Switch>("particleFields", false)) return;
     theta_ = std::make_unique<volScalarField>(io("Theta"), mesh_, dimensionedScalar(sqr(dimVelocity), Zero));
     solidsFraction_ = std::make_unique<volScalarField>(io("solidsFraction"), mesh_, dimensionedScalar(dimless, Zero));
     Us_ = std::make_unique<volVectorField>(io("Us"), mesh_, dimensionedVector(dimVelocity, Zero));
@@ -404,6 +421,56 @@ void phaseOf<D>::updateParticleFields()
     theta_->correctBoundaryConditions();
     solidsFraction_->correctBoundaryConditions();
     Us_->correctBoundaryConditions();
+}
+
+//- One sample of every averaged quantity (each step once statistics have started).
+template<int D>
+void phaseOf<D>::accumulateAverages(const volVectorField& U, const volScalarField& p)
+{
+    const int nc = grid_.nCells();
+    const dpm::CellMotion<D> cm = dpm::cellMotion(grid_, sim_->particles());
+    std::vector<double> a(nc);
+    for (int c = 0; c < nc; ++c) a[c] = vf_.eps[c];
+    averages_->add("alpha", a);
+    for (int c = 0; c < nc; ++c) a[c] = 1.0 - vf_.eps[c];
+    averages_->add("solidsFraction", a);
+    averages_->add("Theta", cm.theta);
+    for (int c = 0; c < nc; ++c) a[c] = p[c];
+    averages_->add("p", a);
+    for (int d = 0; d < D; ++d)
+    {
+        for (int c = 0; c < nc; ++c) a[c] = U[c][d];
+        averages_->add(std::string("U") + "xyz"[d], a);
+        averages_->add(std::string("Us") + "xyz"[d], cm.meanVelocity[d]);
+    }
+    averages_->endSample();
+}
+
+//- alphaMean, pMean, solidsFractionMean, ThetaMean, UMean, UsMean for the coming write.
+template<int D>
+void phaseOf<D>::updateAverageFields()
+{
+    if (!averages_ || averages_->samples() == 0) return;
+    const char* scalars[] = {"alpha", "p", "solidsFraction", "Theta"};
+    for (int k = 0; k < 4; ++k)
+    {
+        const std::vector<double> m = averages_->mean(scalars[k]);
+        scalarField& f = meanScalars_[k]->primitiveFieldRef();
+        forAll(f, c) f[c] = m[c];
+        meanScalars_[k]->correctBoundaryConditions();
+    }
+    const char* vectors[] = {"U", "Us"};
+    for (int k = 0; k < 2; ++k)
+    {
+        vectorField& f = meanVectors_[k]->primitiveFieldRef();
+        f = Zero;
+        for (int d = 0; d < D; ++d)
+        {
+            const std::vector<double> m = averages_->mean(std::string(vectors[k]) + "xyz"[d]);
+            forAll(f, c) f[c][d] = m[c];
+        }
+        meanVectors_[k]->correctBoundaryConditions();
+    }
 }
 
 //- The bed: height twice its mass centre (eq. 3.8; a uniform bed from the floor to H has
@@ -952,9 +1019,11 @@ void phaseOf<D>::evolve(const volVectorField& U, const volScalarField& p, const 
     dp_ = bedPressureDrop(p);
     writeForceBalance();
     diagnostics_->sample(&vf_.eps);
+    if (averages_ && statisticsStarted_) accumulateAverages(U, p);
     if (mesh_.time().writeTime())
     {
         updateParticleFields();
+        updateAverageFields();
         try { diagnostics_->writeParticles(); }
         catch (const dpm::Error& e) { fatal(e.what()); }
     }
@@ -1117,6 +1186,7 @@ void phaseOf<D>::saveState() const
         w.put("coupling.bedCellVoidFraction", bedCellVoidFraction_);
         w.put("coupling.statisticsSnapshot", flatten(statisticsSnapshot_));
         w.put("coupling.lastSnapshot", flatten(lastSnapshot_));
+        if (averages_) averages_->save(w);
         w.commit();
     }
     catch (const dpm::Error& e)
@@ -1149,6 +1219,12 @@ void phaseOf<D>::restoreState()
         const dpm::MomentumSnapshot like = dpm::momentumSnapshot(*sim_);
         statisticsSnapshot_ = unflatten(r.get("coupling.statisticsSnapshot"), like);
         lastSnapshot_ = unflatten(r.get("coupling.lastSnapshot"), like);
+        if (averages_)
+        {
+            std::vector<std::string> names{"alpha", "solidsFraction", "Theta", "p"};
+            for (int d = 0; d < D; ++d) { names.push_back(std::string("U") + "xyz"[d]); names.push_back(std::string("Us") + "xyz"[d]); }
+            averages_->restore(r, names);
+        }
         start_ = dpm::RunStart{sim_->energies(), 0.0, sim_->time()};
     }
     catch (const dpm::Error& e)

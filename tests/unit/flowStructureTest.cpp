@@ -1,6 +1,11 @@
 // Flow-structure measures on hand-set velocity fields: granular temperature, E_conv,
-// E_gran, Froude numbers, solids fraction fluctuation.
+// E_gran, Froude numbers, solids fraction fluctuation; probes and tracers.
 #include "dpm/flowStructure.hpp"
+#include "dpm/error.hpp"
+#include "dpm/probes.hpp"
+#include "dpm/tracers.hpp"
+
+#include <fstream>
 
 #include <gtest/gtest.h>
 
@@ -66,4 +71,53 @@ TEST(FlowStructure, SolidsFractionFluctuation)
 {
     EXPECT_NEAR(solidsFractionFluctuation({0.8, 0.6, 0.4}), 0.08/3, 1e-15);
     EXPECT_EQ(solidsFractionFluctuation({0.5, 0.5}), 0.0);
+}
+
+// Probes read the cell under each point; the histogram is a probability density over
+// [0, 1] and the mean/std are those of the samples (here 0.45 twice, 0.85 twice: mean
+// 0.65, std 0.2). A point outside the mesh is refused.
+TEST(Probes, SeriesHistogramAndBadPoint)
+{
+    const FluidGrid<2> grid({0, 0}, {0.02, 0.01}, {2, 1});
+    const std::string dir = ::testing::TempDir();
+    VoidFractionProbes<2> probes(grid, {{0.015, 0.005, 0}}, 10, dir, -1);
+    for (double e : {0.45, 0.85, 0.45, 0.85}) probes.sample(0.1, {0.3, e});
+    Summary s;
+    probes.finish(s);
+    const std::string json = s.json();
+    auto value = [&](const std::string& key)
+    {
+        const auto at = json.find("\"" + key + "\": ");
+        return at == std::string::npos ? -1.0 : std::stod(json.substr(at + key.size() + 4));
+    };
+    EXPECT_NEAR(value("probe0MeanVoidFraction"), 0.65, 1e-12) << json;
+    EXPECT_NEAR(value("probe0StdVoidFraction"), 0.2, 1e-12) << json;
+    std::ifstream h(dir + "/voidFractionHistograms.dat");
+    std::string line;
+    std::getline(h, line);
+    double centre = 0, density = 0, total = 0;
+    while (h >> centre >> density) total += density*0.1;
+    EXPECT_NEAR(total, 1.0, 1e-12);
+    EXPECT_THROW(VoidFractionProbes<2>(grid, {{0.03, 0.005, 0}}, 10, dir, -1), Error);
+}
+
+// Tracers: acceleration from successive velocities; a perfectly linear relation between
+// vertical acceleration and void fraction has Pearson r = 1. An unknown id is refused.
+TEST(Tracers, PearsonOfALinearRelationIsOne)
+{
+    const FluidGrid<2> grid({0, 0}, {0.02, 0.01}, {2, 1});
+    ParticleStore<2> p = handSetParticles();
+    Tracers<2> tracers(grid, p, {2}, ::testing::TempDir(), -1);
+    // particle 2 sits in cell 1; its vertical velocity gains 0.1 (0.2, 0.3) m/s per 0.01 s
+    // while cell 1's void fraction is 0.5 (0.6, 0.7): acceleration 10, 20, 30 m/s^2
+    const double eps[] = {0.4, 0.5, 0.6, 0.7};
+    double v = 0;
+    for (int k = 0; k < 4; ++k)
+    {
+        v += 0.1*k;
+        p.v[1][2] = v;
+        tracers.sample(0.01*k, p, {0.3, eps[k]});
+    }
+    EXPECT_NEAR(tracers.pearson(), 1.0, 1e-12);
+    EXPECT_THROW(Tracers<2>(grid, p, {99}, ::testing::TempDir(), -1), Error);
 }

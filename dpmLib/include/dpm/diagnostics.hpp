@@ -4,8 +4,10 @@
 #include "dpm/energyBudget.hpp"
 #include "dpm/flowStructure.hpp"
 #include "dpm/particleOutput.hpp"
+#include "dpm/probes.hpp"
 #include "dpm/simulation.hpp"
 #include "dpm/summary.hpp"
+#include "dpm/tracers.hpp"
 
 #include <fstream>
 #include <memory>
@@ -20,6 +22,11 @@ struct DiagnosticsSettings
     bool flowStructure = false;     // flowStructure.dat: 2.51-2.55, 3.2-3.8, collision frequency
     bool particleOutput = false;    // particles/particles_<k>.h5 and particles.xdmf at write times
     double sampleInterval = 0;      // s between rows of the .dat files (0: every step)
+    std::vector<std::array<double, 3>> probes;  // void-fraction probe points (hardSphereFoam)
+    int histogramBins = 50;         // of each probe's void-fraction histogram over [0, 1]
+    std::vector<long long> tracers; // particle ids followed (hardSphereFoam)
+    bool any() const
+    { return energyBudget || flowStructure || particleOutput || !probes.empty() || !tracers.empty(); }
 };
 
 //- One writer per run; every part costs nothing when its switch is off.
@@ -54,6 +61,8 @@ private:
     std::string dir_;
     std::unique_ptr<EnergyBudget<D>> budget_;
     std::unique_ptr<ParticleSeries> series_;
+    std::unique_ptr<VoidFractionProbes<D>> probes_;
+    std::unique_ptr<Tracers<D>> tracers_;
     std::ofstream energyFile_, flowFile_;
     double nextSample_ = 0, lastSampleTime_ = 0, maxClosure_ = 0;
     long long lastParticleCollisions_ = 0;

@@ -1,0 +1,99 @@
+// Tracer particles: lookup by id, time series rows, the acceleration-void fraction correlation.
+#include "dpm/tracers.hpp"
+#include "dpm/error.hpp"
+#include "dpm/timeSeries.hpp"
+
+#include <cmath>
+
+namespace dpm {
+
+template<int D>
+Tracers<D>::Tracers(const FluidGrid<D>& grid, const ParticleStore<D>& p, const std::vector<long long>& ids,
+                    const std::string& dir, double restartTime)
+:
+    grid_(grid), ids_(ids)
+{
+    for (long long id : ids)
+    {
+        std::size_t i = 0;
+        while (i < p.size() && p.id[i] != id) ++i;
+        if (i == p.size())
+            throw Error("diagnostics: tracer id " + std::to_string(id) + " is not a particle (ids 0 to "
+                        + std::to_string(p.size() - 1) + ")");
+        index_.push_back(i);
+    }
+    if (ids.empty()) return;
+    std::vector<std::string> columns{"time", "id"};
+    for (const char* q : {"x", "v", "a"})
+        for (int d = 0; d < D; ++d) columns.push_back(std::string(q) + "xyz"[d]);
+    columns.push_back("voidFraction");
+    file_ = openTimeSeries(dir + "/tracers.dat", columns, restartTime);
+}
+
+template<int D>
+void Tracers<D>::sample(double time, const ParticleStore<D>& p, const std::vector<double>& voidFraction)
+{
+    if (index_.empty()) return;
+    const bool haveLast = lastTime_ >= 0 && time > lastTime_;
+    lastV_.resize(index_.size()*D);
+    for (std::size_t k = 0; k < index_.size(); ++k)
+    {
+        const std::size_t i = index_[k];
+        std::array<double, D> x{};
+        for (int d = 0; d < D; ++d) x[d] = p.r[d][i];
+        const int c = grid_.cellOf(x);
+        const double eps = c >= 0 ? voidFraction[c] : 1.0;
+        std::vector<double> row{time, static_cast<double>(ids_[k])};
+        for (int d = 0; d < D; ++d) row.push_back(x[d]);
+        for (int d = 0; d < D; ++d) row.push_back(p.v[d][i]);
+        for (int d = 0; d < D; ++d)
+            row.push_back(haveLast ? (p.v[d][i] - lastV_[k*D + d])/(time - lastTime_) : 0.0);
+        row.push_back(eps);
+        if (haveLast)
+        {
+            const double a = row[2 + 2*D + D - 1];           // vertical acceleration
+            n_ += 1; sx_ += a; sy_ += eps; sxx_ += a*a; syy_ += eps*eps; sxy_ += a*eps;
+        }
+        for (int d = 0; d < D; ++d) lastV_[k*D + d] = p.v[d][i];
+        writeTimeSeriesRow(file_, row);
+    }
+    lastTime_ = time;
+}
+
+template<int D>
+double Tracers<D>::pearson() const
+{
+    const double vx = n_*sxx_ - sx_*sx_, vy = n_*syy_ - sy_*sy_;
+    return vx > 0 && vy > 0 ? (n_*sxy_ - sx_*sy_)/std::sqrt(vx*vy) : 0.0;
+}
+
+template<int D>
+void Tracers<D>::finish(Summary& s) const
+{
+    if (index_.empty()) return;
+    s.add("tracerPearsonAccelerationVoidFraction", pearson());
+    s.add("tracerSamples", n_);
+}
+
+template<int D>
+void Tracers<D>::save(StateWriter& w) const
+{
+    if (index_.empty()) return;
+    w.put("tracers.last", lastV_);
+    w.put("tracers.sums", {lastTime_, n_, sx_, sy_, sxx_, syy_, sxy_});
+}
+
+template<int D>
+void Tracers<D>::restore(const StateReader& r)
+{
+    if (index_.empty()) return;
+    lastV_ = r.get("tracers.last");
+    const std::vector<double> v = r.get("tracers.sums");
+    if (v.size() != 7 || lastV_.size() != index_.size()*D) throw Error("state file " + r.path() + ": saved with other tracers");
+    lastTime_ = v[0]; n_ = v[1]; sx_ = v[2]; sy_ = v[3]; sxx_ = v[4]; syy_ = v[5]; sxy_ = v[6];
+}
+
+template class Tracers<2>;
+template class Tracers<3>;
+
+} // namespace dpm

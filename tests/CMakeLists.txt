@@ -122,6 +122,16 @@ case_test(hardSphereFoam.bubblingBedFirstSteps bubblingBed ${HSF}+${PLOT} ok
     --check "s['tracerSamples'] > 0 and -1 <= s['tracerPearsonAccelerationVoidFraction'] <= 1"
     --check "0 < s['probe0MeanVoidFraction'] < 1 and __import__('os').path.isfile('0.01/alphaMean')"
     --check "all(__import__('os').path.getsize('postProcessing/' + f + '.png') > 10000 for f in ('particles', 'voidFraction', 'pressureDrop', 'energyFractions', 'granularTemperature'))")
+# densityModel idealGas: a frozen bed at 0.1 bar with a pressure drop of 2.5% of it; the
+# gas expands on its way up: outflow/inflow = p_in/p_out (isothermal ideal gas, mass
+# conserved; measured to 4e-7). The cell form refuses the local density.
+case_test(hardSphereFoam.idealGasExpansion tests/cases/idealGasBed ${HSF} ok
+    --check "abs((s['superficialOutflow_outlet']/s['superficialInflow_inlet'])/(s['inletPressureAbsolute']/s['outletPressureAbsolute']) - 1) < 1e-5"
+    --check "s['pressureDropLast']/1e4 > 0.02 and s['densityModel'] == 'idealGas'")
+case_test(hardSphereFoam.idealGasNeedsFaceMomentum bubblingBed ${HSF} fail
+    --edit "s/    faceMomentum        yes@SEMI@/    faceMomentum        no@SEMI@/" system/fvSolution
+    --edit "s/^densityModel .*/densityModel idealGas@SEMI@/" constant/gasProperties
+    --log "densityModel idealGas .*needs the face-momentum form")
 # A probe outside the mesh and a tracer id no particle has are refused before the run.
 case_test(hardSphereFoam.probeOutsideMesh bubblingBed ${HSF} fail
     --edit "s/(0.05 0.05 0) (0.05 0.1 0)/(0.05 0.5 0) (0.05 0.1 0)/" constant/dpmProperties
@@ -151,7 +161,8 @@ case_test(hardSphereFoam.faceMomentumRefusesCyclic tests/cases/fixedBed ${HSF} f
 # +3.6%; tests/cases/minimumFluidization/fluidizationCurve.py prints them).
 case_test(hardSphereFoam.minimumFluidizationCurve tests/cases/minimumFluidization
     ${HSF}+/usr/bin/python3:fluidizationCurve.py ok
-    --check "s['uMfLayeredErgun'] > 0 and abs(s['forceBalanceResidual']) < 1e-12")
+    --check "s['uMfLayeredErgun'] > 0 and abs(s['forceBalanceResidual']) < 1e-12"
+    --check "s['energy_maxClosureError'] < 0.005 and s['energy_Edrag'] > 0")
 set_tests_properties(hardSphereFoam.minimumFluidizationCurve PROPERTIES LABELS "case;validation")
 # bin/plotBed on a small synthetic case: five PNGs that show the bed; missing data named.
 add_test(NAME plotBedScript COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot/testPlotBed.py)

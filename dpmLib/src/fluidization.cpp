@@ -6,6 +6,7 @@
 #include <cfloat>
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 namespace dpm {
 
@@ -132,6 +133,56 @@ double terminalVelocity(const GasParticleSystem& s)
     const double u1000 = 1000.0*mu/(rho*d);
     if (std::fabs(excess(u)) > 1e-12*uStokes && std::fabs(u/u1000 - 1.0) < 1e-9) return u1000;
     return u;
+}
+
+double layeredErgunPressureDrop(const std::vector<double>& cellVoidFraction, int nLayers, double layerHeight,
+                                const GasParticleSystem& s, double u)
+{
+    if (nLayers <= 0 || cellVoidFraction.size() % nLayers != 0)
+        throw Error("layeredErgunPressureDrop: the cells do not divide into the layers");
+    const std::size_t perLayer = cellVoidFraction.size()/nLayers;
+    auto ergun = [&](double eps, double v)
+    { return ergunPressureGradient(eps, v, s.particleDiameter, s.gasDensity, s.gasViscosity); };
+    double dp = 0;
+    std::vector<std::pair<double, double>> AB;
+    for (int k = 0; k < nLayers; ++k)
+    {
+        AB.clear();
+        bool open = false;
+        for (std::size_t c = k*perLayer; c < (k + 1)*perLayer && !open; ++c)
+        {
+            const double eps = cellVoidFraction[c];
+            open = eps >= 1.0 - 1e-6;
+            if (!open)
+            {
+                const double e1 = ergun(eps, 1.0), e2 = ergun(eps, 2.0);
+                AB.emplace_back(2*e1 - 0.5*e2, 0.5*e2 - e1);    // G = A u + B u^2
+            }
+        }
+        if (open || AB.empty()) continue;
+        auto meanVelocity = [&](double G)
+        {
+            double sum = 0;
+            for (const auto& [A, B] : AB) sum += B > 0 ? 2*G/(A + std::sqrt(A*A + 4*B*G)) : G/A;
+            return sum/AB.size();
+        };
+        double lo = 0, hi = 1;
+        while (meanVelocity(hi) < u) hi *= 2;
+        for (int it = 0; it < 60; ++it) { const double mid = 0.5*(lo + hi); (meanVelocity(mid) < u ? lo : hi) = mid; }
+        dp += layerHeight*0.5*(lo + hi);
+    }
+    return dp;
+}
+
+double layeredMinimumFluidizationVelocity(const std::vector<double>& cellVoidFraction, int nLayers,
+                                          double layerHeight, const GasParticleSystem& s,
+                                          double weightPerArea, double uMax)
+{
+    auto dp = [&](double u) { return layeredErgunPressureDrop(cellVoidFraction, nLayers, layerHeight, s, u); };
+    if (!(dp(uMax) > weightPerArea)) return 0.0;
+    double lo = 0, hi = uMax;
+    for (int it = 0; it < 100; ++it) { const double mid = 0.5*(lo + hi); (dp(mid) < weightPerArea ? lo : hi) = mid; }
+    return 0.5*(lo + hi);
 }
 
 } // namespace dpm

@@ -34,6 +34,24 @@ dpmCoupling particles(mesh, g, faceMomentum);
 const dimensionedScalar rho("rho", dimDensity, particles.gasDensity());
 const dimensionedScalar nu("nu", dimViscosity, particles.gasViscosity()/particles.gasDensity());
 
+// Gas density of the face form: rho = p0 M/(R T) + psi p, psi = M/(R T) with densityModel
+// idealGas (constant/gasProperties), psi = 0 (a uniform field) otherwise
+const dimensionedScalar psi("psi", dimDensity/dimPressure, particles.compressibility());
+const dimensionedScalar mu("mu", dimDynamicViscosity, particles.gasViscosity());
+const bool compressible = psi.value() > 0;
+volScalarField rhoGas
+(
+    IOobject
+    (
+        "rhoGas", runTime.timeName(), mesh, IOobject::NO_READ,
+        compressible ? IOobject::AUTO_WRITE : IOobject::NO_WRITE
+    ),
+    rho + psi*p
+);
+volScalarField nuGas("nuGas", mu/rhoGas);
+rhoGas.oldTime();
+particles.setGasDensity(rhoGas);
+
 // Read on a restart: the first step's d(alpha)/dt needs the void fraction the last step used
 volScalarField alpha
 (

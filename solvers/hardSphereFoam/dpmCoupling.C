@@ -35,6 +35,10 @@ namespace Foam
 struct gasProperties
 {
     scalar viscosity, molarMass, temperature, operatingPressure, density;
+    bool idealGas = false;      //- densityModel idealGas: rho = (p0 + p) M/(R T) per cell
+    //- d rho/d p of the ideal gas, M/(R T) (0 for a constant density)
+    scalar compressibility() const
+    { return idealGas ? density/operatingPressure : 0.0; }
 };
 
 class dpmCoupling::phase
@@ -51,6 +55,7 @@ public:
     virtual void write() = 0;
     virtual void writeSummary() const = 0;
     virtual bool restarted() const = 0;
+    virtual void setGasDensity(const volScalarField& rho) = 0;
 };
 
 namespace
@@ -80,13 +85,15 @@ gasProperties readGasProperties(const Time& runTime)
         dict, {"viscosity", "molarMass", "temperature", "operatingPressure", "densityModel"}
     );
     const word model = dict.getOrDefault<word>("densityModel", "constant");
-    if (model != "constant")
+    if (model != "constant" && model != "idealGas")
     {
         FatalIOErrorInFunction(dict)
-            << "densityModel " << model << " in " << dict.name() << " is not available: only"
-            << " constant (rho = p0 M / (R T) at the operating pressure, eq. 2.43)" << exit(FatalIOError);
+            << "densityModel " << model << " in " << dict.name() << " must be constant (rho = p0 M/(R T)"
+            << " at the operating pressure, eq. 2.43) or idealGas (rho = (p0 + p) M/(R T) per cell)"
+            << exit(FatalIOError);
     }
     gasProperties g;
+    g.idealGas = model == "idealGas";
     g.viscosity = dict.getOrDefault<scalar>("viscosity", 1.8e-5);
     g.molarMass = dict.getOrDefault<scalar>("molarMass", 28.8e-3);
     g.temperature = dict.getOrDefault<scalar>("temperature", 293);
@@ -185,6 +192,7 @@ public:
     void write() override;
     void writeSummary() const override;
     bool restarted() const override { return restartTime_ >= 0; }
+    void setGasDensity(const volScalarField& rho) override { rhoField_ = &rho; }
 
 private:
     void readCoupling(const dictionary& dict);
@@ -196,9 +204,6 @@ private:
     //- Bed height, void fraction and u_mf at it, now (`when` names the instant in the log).
     void measureBed(const char* when);
     void computeGasVoidFraction();
-    //- Ergun's fixed-bed pressure drop of the measured bed at superficial velocity u:
-    //  cell layers in series, the cells of a layer in parallel.
-    double layeredErgunPressureDrop(double u) const;
     //- Layered Ergun pressure drop of the measured bed at the inflow now.
     double ergunBedPressureDrop() const;
     //- Cell form: gas velocity and pressure gradient at the particles from cell values.
@@ -288,6 +293,10 @@ private:
     const surfaceScalarField* Kf_ = nullptr;
     const surfaceScalarField* KUpf_ = nullptr;
     const surfaceScalarField* alphaf_ = nullptr;
+    // local gas density (densityModel idealGas): the field, its value at each particle
+    const volScalarField* rhoField_ = nullptr;
+    std::vector<double> rhoP_;
+    const surfaceScalarField* lastAlphaPhi_ = nullptr;
 };
 
 template<int D>
@@ -300,6 +309,11 @@ phaseOf<D>::phaseOf(const fvMesh& mesh, const IOdictionary& props, const vector&
     faceMomentum_(faceMomentum)
 {
     if (isFile(stateFile(mesh.time()))) restartTime_ = mesh.time().value();
+    if (gp.idealGas && !faceMomentum)
+    {
+        fatal("densityModel idealGas (constant/gasProperties) needs the face-momentum form:"
+              " faceMomentum yes in the PIMPLE dictionary of system/fvSolution");
+    }
     gas = gp;
     for (int d = 0; d < D; ++d)
     {
@@ -504,17 +518,8 @@ void phaseOf<D>::measureBed(const char* when)
     // the bed (bisection: the pressure drop grows with u)
     computeGasVoidFraction();
     bedCellVoidFraction_ = vf_.eps;
-    double lo = 0, hi = 10*uTerminal_;
-    uMfLayered_ = 0;
-    if (layeredErgunPressureDrop(hi) > buoyantWeightPerArea_)
-    {
-        for (int it = 0; it < 100; ++it)
-        {
-            const double mid = 0.5*(lo + hi);
-            (layeredErgunPressureDrop(mid) < buoyantWeightPerArea_ ? lo : hi) = mid;
-        }
-        uMfLayered_ = 0.5*(lo + hi);
-    }
+    uMfLayered_ = dpm::layeredMinimumFluidizationVelocity(bedCellVoidFraction_, grid_.n[up], grid_.h[up],
+                                                          system_, buoyantWeightPerArea_, 10*uTerminal_);
     Info<< "Bed (" << when << "): height " << bedHeight_ << " m, void fraction " << bedVoidFraction_
         << ", u_mf at it " << uMfBed_ << " m/s (Ergun); u_mf of its cell layers "
         << uMfLayered_ << " m/s (layered Ergun)" << endl;
@@ -668,7 +673,7 @@ double phaseOf<D>::particleDragCoefficient(std::size_t i, double slip) const
     state.voidFraction = std::min(epsP_[i], maxVoidFractionForDrag_);
     state.slip = slip;
     state.diameter = 2*p.radius[i];
-    state.gasDensity = gas.density;
+    state.gasDensity = rhoP_.empty() ? gas.density : rhoP_[i];
     state.gasViscosity = gas.viscosity;
     return dpm::sphereVolume(p.radius[i])*drag_->betaOverSolidsFraction(state);
 }
@@ -685,6 +690,7 @@ void phaseOf<D>::faceDragCoefficients(const surfaceScalarField& alphaPhi, const 
     faceWeights_.build(grid_, p.r);
     Kp_.assign(n, 0.0);
     weights_.interpolate(alpha.primitiveField().cdata(), epsP_);
+    if (gas.idealGas && rhoField_) weights_.interpolate(rhoField_->primitiveField().cdata(), rhoP_);
     faceValues(alphaPhi, true, true, faceJ_);      // the previous step's superficial velocities
     setFaceVoidFraction(alpha, alphaf);
     std::array<std::vector<double>, D> af;
@@ -969,6 +975,7 @@ void phaseOf<D>::evolve(const volVectorField& U, const volScalarField& p, const 
 {
     const auto t0 = steadyClock::now();
     lastU_ = &U;
+    lastAlphaPhi_ = &alphaPhi;
     auto& part = sim_->particles();
     const std::size_t n = part.size();
     {
@@ -1050,44 +1057,11 @@ double phaseOf<D>::bedPressureDrop(const volScalarField& p) const
 template<int D>
 double phaseOf<D>::ergunBedPressureDrop() const
 {
-    return layeredErgunPressureDrop(superficialVelocity());
+    if (bedCellVoidFraction_.empty()) return 0;
+    return dpm::layeredErgunPressureDrop(bedCellVoidFraction_, grid_.n[D - 1], grid_.h[D - 1], system_,
+                                         superficialVelocity());
 }
 
-//- Each layer of cells in series; within a layer the cells in parallel under one
-//  pressure gradient G, each passing the superficial velocity that Ergun gives it,
-//  G = A u + B u^2, their mean being u (bisection on G, which grows with u).
-template<int D>
-double phaseOf<D>::layeredErgunPressureDrop(double u) const
-{
-    const double d = system_.particleDiameter;
-    auto ergun = [&](double eps, double v) { return dpm::ergunPressureGradient(eps, v, d, gas.density, gas.viscosity); };
-    const int nz = grid_.n[D - 1], perLayer = grid_.nCells()/nz;
-    double dp = 0;
-    for (int k = 0; k < nz; ++k)
-    {
-        // Ergun's coefficients of each cell of the layer; empty cells pass any flow freely
-        std::vector<std::pair<double, double>> AB;
-        for (int c = k*perLayer; c < (k + 1)*perLayer; ++c)
-        {
-            const double eps = bedCellVoidFraction_[c];
-            if (eps >= 1.0 - 1e-6) { AB.clear(); break; }
-            const double e1 = ergun(eps, 1.0), e2 = ergun(eps, 2.0);
-            AB.emplace_back(2*e1 - 0.5*e2, 0.5*e2 - e1);
-        }
-        if (AB.empty()) continue;
-        auto meanVelocity = [&](double G)
-        {
-            double sum = 0;
-            for (const auto& [A, B] : AB) sum += B > 0 ? 2*G/(A + std::sqrt(A*A + 4*B*G)) : G/A;
-            return sum/AB.size();
-        };
-        double lo = 0, hi = 1;
-        while (meanVelocity(hi) < u) hi *= 2;
-        for (int it = 0; it < 60; ++it) { const double mid = 0.5*(lo + hi); (meanVelocity(mid) < u ? lo : hi) = mid; }
-        dp += grid_.h[D - 1]*0.5*(lo + hi);
-    }
-    return dp;
-}
 
 //- Vertical forces on the particles over the last step; the statistics window's
 //  start is remembered for the time-averaged balance in summary.json.
@@ -1297,6 +1271,22 @@ void phaseOf<D>::writeSummary() const
         }
         s.add("superficialInflow_" + fp.name(), q);
     }
+    if (outletPatch_ >= 0 && lastAlphaPhi_)
+    {
+        // what leaves through the outlet, and the absolute pressures at both ends (with
+        // densityModel idealGas the volume flow grows as the pressure falls)
+        s.add("superficialOutflow_" + mesh_.boundary()[outletPatch_].name(),
+              gSum(lastAlphaPhi_->boundaryField()[outletPatch_]));
+        const auto& pb = mesh_.lookupObject<volScalarField>("p").boundaryField();
+        auto patchMean = [&](label patch)
+        {
+            const scalarField& A = mesh_.magSf().boundaryField()[patch];
+            return gSum(A*pb[patch])/gSum(A) + gas.operatingPressure;
+        };
+        if (inletPatch_ >= 0) s.add("inletPressureAbsolute", patchMean(inletPatch_));
+        s.add("outletPressureAbsolute", patchMean(outletPatch_));
+    }
+    s.add("densityModel", std::string(gas.idealGas ? "idealGas" : "constant"));
     s.add("pressureDropMean", mean);
     s.add("pressureDropStd", std::sqrt(var));
     s.add("pressureDropLast", dp_);
@@ -1382,5 +1372,8 @@ void dpmCoupling::evolve(const volVectorField& U, const volScalarField& p, const
 void dpmCoupling::write() { phase_->write(); }
 void dpmCoupling::writeSummary() const { phase_->writeSummary(); }
 bool dpmCoupling::restarted() const { return phase_->restarted(); }
+void dpmCoupling::setGasDensity(const volScalarField& rho) { phase_->setGasDensity(rho); }
+scalar dpmCoupling::compressibility() const { return phase_->gas.compressibility(); }
+scalar dpmCoupling::operatingPressure() const { return phase_->gas.operatingPressure; }
 
 } // End namespace Foam

@@ -39,8 +39,14 @@ public:
     dpmCoupling(const fvMesh& mesh, const uniformDimensionedVectorField& g, bool faceMomentum);
     ~dpmCoupling();
 
+    //- Gas density at the operating pressure, rho = p0 M/(R T) (eq. 2.43), and viscosity.
     scalar gasDensity() const;
     scalar gasViscosity() const;
+    //- d rho/d p: M/(R T) with densityModel idealGas, 0 for a constant density.
+    scalar compressibility() const;
+    scalar operatingPressure() const;
+    //- The local gas density field (densityModel idealGas): drag laws see it at each particle.
+    void setGasDensity(const volScalarField& rho);
 
     //- Gas void fraction per cell.
     void voidFraction(volScalarField& alpha);

@@ -213,3 +213,28 @@ TEST(TerminalVelocity, BadInput)
     s.gravity = 0;
     EXPECT_THROW(terminalVelocity(s), Error);
 }
+
+// Layered Ergun: a uniform bed of n layers is n h times Ergun's gradient, and its u_mf
+// (weight per area of that bed) is minimumFluidizationVelocity; cells in parallel pass more
+// than their mean void fraction would (Ergun's resistance is convex in eps); an empty layer
+// passes freely.
+TEST(LayeredErgun, UniformBedParallelCellsAndEmptyLayers)
+{
+    const GasParticleSystem s = table31(1e5);
+    const double eps = 0.42, h = 0.01, u = 0.2;
+    const std::vector<double> uniform(5*4, eps);     // 5 layers of 4 cells
+    const double dp = layeredErgunPressureDrop(uniform, 5, h, s, u);
+    EXPECT_NEAR(dp, 5*h*ergunPressureGradient(eps, u, s.particleDiameter, s.gasDensity, s.gasViscosity),
+                1e-9*dp);
+    const double weight = buoyantWeightGradient(s, eps)*5*h;
+    EXPECT_NEAR(layeredMinimumFluidizationVelocity(uniform, 5, h, s, weight, 10.0),
+                minimumFluidizationVelocity(s, eps), 1e-9);
+    std::vector<double> mixed = uniform;
+    for (int k = 0; k < 5; ++k) { mixed[4*k] = eps - 0.05; mixed[4*k + 1] = eps + 0.05; }
+    EXPECT_LT(layeredErgunPressureDrop(mixed, 5, h, s, u), dp);
+    std::vector<double> withEmpty = uniform;
+    withEmpty[4*4 + 2] = 1.0;                        // top layer has an empty cell
+    EXPECT_NEAR(layeredErgunPressureDrop(withEmpty, 5, h, s, u), 0.8*dp, 1e-9*dp);
+    EXPECT_EQ(layeredMinimumFluidizationVelocity(uniform, 5, h, s, 1e9, 10.0), 0.0);
+    EXPECT_THROW(layeredErgunPressureDrop(std::vector<double>(7, eps), 5, h, s, u), Error);
+}

@@ -1,5 +1,6 @@
 // Bed-scale gas-solid relations: ideal-gas density, Ergun pressure gradient, u_mf, terminal velocity.
 #pragma once
+#include <vector>
 
 namespace dpm {
 
@@ -49,5 +50,19 @@ double minimumFluidizationVelocity(const GasParticleSystem& s, double voidFracti
 //  root lies in that bracket. Cd jumps up by 0.4 % at Re = 1000; if the weight falls
 //  inside that jump there is no exact root and the velocity at Re = 1000 is returned.
 double terminalVelocity(const GasParticleSystem& s);
+
+//- Ergun's fixed-bed pressure drop (Pa) of a bed given cell by cell: nLayers layers of
+//  height layerHeight in series (cells numbered layer by layer), the cells of a layer in
+//  parallel under one pressure gradient G, each passing the superficial velocity Ergun
+//  gives it (G = A u + B u^2), their mean being u. A layer with an empty cell
+//  (eps = 1) passes the flow freely. For a uniform bed: nLayers h ergunPressureGradient.
+double layeredErgunPressureDrop(const std::vector<double>& cellVoidFraction, int nLayers, double layerHeight,
+                                const GasParticleSystem& s, double superficialVelocity);
+
+//- The superficial velocity in (0, uMax) at which layeredErgunPressureDrop reaches
+//  weightPerArea (bisection); 0 if it does not within uMax.
+double layeredMinimumFluidizationVelocity(const std::vector<double>& cellVoidFraction, int nLayers,
+                                          double layerHeight, const GasParticleSystem& s,
+                                          double weightPerArea, double uMax);
 
 } // namespace dpm

@@ -4,8 +4,8 @@
 fvVectorMatrix UEqn
 (
     fvm::div(alphaPhi, U) - fvm::Sp(fvc::div(alphaPhi), U)
-  - fvm::laplacian(alpha*nu, U)
-  - fvc::div(alpha*nu*dev2(T(fvc::grad(U))))
+  - fvm::laplacian(alpha*nuGas, U)
+  - fvc::div(alpha*nuGas*dev2(T(fvc::grad(U))))
 );
 
 UEqn.relax();

@@ -1,15 +1,18 @@
 // Pressure correction of the face-momentum form: the face flux carries eps d(u)/dt,
 // the implicit drag of the particles on the face velocity (dragKf, dragKUpf from the
 // staggered particle weights) and -eps grad(p)/rho + eps g; cell U from the fluxes.
+// With densityModel idealGas the continuity is d(eps rho)/dt + div(eps rho u) = 0 with
+// rho = psi (p0 + p) (low-Mach form of the momentum equation, rho lagged in it).
 {
     const surfaceScalarField alphaf0("alphaf0", fvc::interpolate(alpha.oldTime()));
+    const surfaceScalarField rhof("rhof", fvc::interpolate(rhoGas));
 
     surfaceScalarField rAUf
     (
         "rAUf",
-        1.0/(alphaf0/runTime.deltaT() + fvc::interpolate(UEqn.A()) + dragKf/rho)
+        1.0/(alphaf0/runTime.deltaT() + fvc::interpolate(UEqn.A()) + dragKf/rhof)
     );
-    surfaceScalarField Dp("Dp", alphaf*rAUf/rho);
+    surfaceScalarField Dp("Dp", alphaf*rAUf/rhof);
 
     surfaceScalarField phiHbyA
     (
@@ -18,7 +21,7 @@
        *(
             alphaf0*phi.oldTime()/runTime.deltaT()
           + fvc::flux(UEqn.H())
-          + dragKUpf*mesh.magSf()/rho
+          + dragKUpf*mesh.magSf()/rhof
           + alphaf*(g & mesh.Sf())
         )
     );
@@ -32,20 +35,34 @@
 
     while (pimple.correctNonOrthogonal())
     {
-        fvScalarMatrix pEqn
+        tmp<fvScalarMatrix> tpEqn
         (
-            fvm::laplacian(alphaf*Dp, p)
-         ==
-            fvc::ddt(alpha) + fvc::div(alphaf*phiHbyA)
+            compressible
+          ? (
+                fvc::ddt(alpha, rhoGas) + psi*correction(fvm::ddt(alpha, p))
+              + fvc::div(alphaf*rhof*phiHbyA)
+              - fvm::laplacian(alphaf*rhof*Dp, p)
+            )
+          : (
+                fvm::laplacian(alphaf*Dp, p)
+             ==
+                fvc::ddt(alpha) + fvc::div(alphaf*phiHbyA)
+            )
         );
+        fvScalarMatrix& pEqn = tpEqn.ref();
 
         pEqn.setReference(pRefCell, pRefValue);
         pEqn.solve(mesh.solver(p.select(pimple.finalInnerIter())));
 
         if (pimple.finalNonOrthogonalIter())
         {
-            phi = phiHbyA - pEqn.flux()/alphaf;
+            phi = compressible ? phiHbyA + pEqn.flux()/(alphaf*rhof) : phiHbyA - pEqn.flux()/alphaf;
             alphaPhi = alphaf*phi;
+            if (compressible)
+            {
+                rhoGas = rho + psi*p;
+                nuGas = mu/rhoGas;
+            }
             p.relax();
             U = fvc::reconstruct(phi);
             U.correctBoundaryConditions();

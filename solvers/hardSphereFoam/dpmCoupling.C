@@ -201,6 +201,8 @@ private:
     double superficialVelocity() const
     { return inflows_.empty() ? 0.0 : inflows_[0].at(mesh_.time().value()); }
     void writeForceBalance();
+    //- This step's rows of bedPressureDrop.dat and momentumExchange.dat.
+    void writeRows(double mean, double deviation);
     //- Bed height, void fraction and u_mf at it, now (`when` names the instant in the log).
     void measureBed(const char* when);
     void computeGasVoidFraction();
@@ -272,6 +274,11 @@ private:
     //- Vertical -sum over cells of (1 - eps) V grad p: the pressure force the particles
     //  would get if their volume were spread as the void fraction spreads it.
     double cellPressureForce_ = 0;
+    //- Rows of bedPressureDrop.dat, momentumExchange.dat, particleForceBalance.dat: every
+    //  diagnostics sampleInterval (0: every step); the force balance is the mean since the
+    //  last row. The statistics use every step.
+    double rowInterval_ = 0, nextRow_ = -1;
+    bool rowDue_ = true;
     std::unique_ptr<dpm::Diagnostics<D>> diagnostics_;
     std::unique_ptr<volScalarField> theta_, solidsFraction_;
     std::unique_ptr<volVectorField> Us_;
@@ -385,6 +392,7 @@ template<int D>
 void phaseOf<D>::startDiagnostics(const IOdictionary& props)
 {
     const dpm::DiagnosticsSettings ds = dpmDictionary::readDiagnostics(props, {"particleFields", "timeAverages"});
+    rowInterval_ = ds.sampleInterval;
     try
     {
         diagnostics_ = std::make_unique<dpm::Diagnostics<D>>
@@ -1069,14 +1077,16 @@ template<int D>
 void phaseOf<D>::writeForceBalance()
 {
     const dpm::MomentumSnapshot now = dpm::momentumSnapshot(*sim_);
-    const dpm::ForceBalance b = dpm::meanForces(lastSnapshot_, now);
-    lastSnapshot_ = now;
     if (!statisticsStarted_ && mesh_.time().value() + 0.5*settings_.deltaT >= statisticsStart_)
     {
         statisticsSnapshot_ = now;
         statisticsStarted_ = true;
         if (statisticsStart_ > 0) measureBed("at statisticsStartTime");   // the settled bed
     }
+    rowDue_ = mesh_.time().value() + 0.5*settings_.deltaT >= nextRow_;
+    if (!rowDue_) return;
+    const dpm::ForceBalance b = dpm::meanForces(lastSnapshot_, now);
+    lastSnapshot_ = now;
     const int up = D - 1;
     std::vector<double> row{mesh_.time().value()};
     for (const auto& f : b.forces) row.push_back(f.second[up]);
@@ -1103,7 +1113,15 @@ void phaseOf<D>::write()
     }
     const double mean = dpSum_/std::max(nDp_, 1L);
     const double var = std::max(dpSum2_/std::max(nDp_, 1L) - mean*mean, 0.0);
-    dpm::writeTimeSeriesRow(dpFile_, {mesh_.time().value(), dp_, mean, std::sqrt(var), superficialVelocity(),
+    if (rowDue_) writeRows(mean, std::sqrt(var));
+    if (mesh_.time().writeTime()) saveState();
+}
+
+template<int D>
+void phaseOf<D>::writeRows(double mean, double deviation)
+{
+    nextRow_ = mesh_.time().value() + rowInterval_;
+    dpm::writeTimeSeriesRow(dpFile_, {mesh_.time().value(), dp_, mean, deviation, superficialVelocity(),
                                       ergunBedPressureDrop()});
     std::vector<double> row{mesh_.time().value()};
     for (int d = 0; d < D; ++d) row.push_back(gasLoss_[d]);
@@ -1112,7 +1130,6 @@ void phaseOf<D>::write()
     for (int d = 0; d < D; ++d) { m += sqr(particleGain_[d]); e += sqr(gasLoss_[d] - particleGain_[d]); }
     row.push_back(m > 0 ? std::sqrt(e/m) : 0.0);
     dpm::writeTimeSeriesRow(exchangeFile_, row);
-    if (mesh_.time().writeTime()) saveState();
 }
 
 namespace
@@ -1156,7 +1173,7 @@ void phaseOf<D>::saveState() const
         diagnostics_->save(w);
         w.put("coupling.statistics", {dpSum_, dpSum2_, static_cast<double>(nDp_), maxExchangeError_,
                                       statisticsStarted_ ? 1.0 : 0.0, dp_, bedHeight_, bedVoidFraction_,
-                                      uMfBed_, uMfLayered_});
+                                      uMfBed_, uMfLayered_, nextRow_});
         w.put("coupling.bedCellVoidFraction", bedCellVoidFraction_);
         w.put("coupling.statisticsSnapshot", flatten(statisticsSnapshot_));
         w.put("coupling.lastSnapshot", flatten(lastSnapshot_));
@@ -1178,7 +1195,7 @@ void phaseOf<D>::restoreState()
         sim_->restore(r);
         diagnostics_->restore(r);
         const std::vector<double> c = r.get("coupling.statistics");
-        if (c.size() != 10) throw dpm::Error("state file: coupling.statistics of the wrong length");
+        if (c.size() != 11) throw dpm::Error("state file: coupling.statistics of the wrong length");
         dpSum_ = c[0];
         dpSum2_ = c[1];
         nDp_ = static_cast<long>(c[2]);
@@ -1189,6 +1206,7 @@ void phaseOf<D>::restoreState()
         bedVoidFraction_ = c[7];
         uMfBed_ = c[8];
         uMfLayered_ = c[9];
+        nextRow_ = c[10];
         bedCellVoidFraction_ = r.get("coupling.bedCellVoidFraction");
         const dpm::MomentumSnapshot like = dpm::momentumSnapshot(*sim_);
         statisticsSnapshot_ = unflatten(r.get("coupling.statisticsSnapshot"), like);

@@ -1034,7 +1034,7 @@ void phaseOf<D>::evolve(const volVectorField& U, const volScalarField& p, const 
     dp_ = bedPressureDrop(p);
     writeForceBalance();
     diagnostics_->sample(&vf_.eps);
-    if (averages_ && statisticsStarted_) accumulateAverages(U, p);
+    if (averages_ && statisticsStarted_ && rowDue_) accumulateAverages(U, p);   // every sampleInterval
     if (mesh_.time().writeTime())
     {
         updateParticleFields();

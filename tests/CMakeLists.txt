@@ -121,7 +121,7 @@ case_test(hardSphereFoam.bubblingBedFirstSteps bubblingBed ${HSF}+${PLOT} ok
     --check "s['particleSnapshots'] == 2 and s['granularTemperature'] > 0"
     --check "s['tracerSamples'] > 0 and -1 <= s['tracerPearsonAccelerationVoidFraction'] <= 1"
     --check "0 < s['probe0MeanVoidFraction'] < 1 and __import__('os').path.isfile('0.01/alphaMean')"
-    --check "all(__import__('os').path.getsize('postProcessing/' + f + '.png') > 10000 for f in ('particles', 'voidFraction', 'pressureDrop', 'energyFractions', 'granularTemperature'))")
+    --check "all(__import__('os').path.getsize('postProcessing/' + f + '.png') > 10000 for f in ('particles', 'voidFraction', 'pressureDrop', 'energyFractions', 'granularTemperature', 'voidFractionHistograms'))")
 # densityModel idealGas: a frozen bed at 0.1 bar with a pressure drop of 2.5% of it; the
 # gas expands on its way up: outflow/inflow = p_in/p_out (isothermal ideal gas, mass
 # conserved; measured to 4e-7). The cell form refuses the local density.

@@ -62,7 +62,7 @@ void VoidFractionProbes<D>::finish(Summary& s) const
     std::ofstream os(dir_ + "/voidFractionHistograms.dat");
     os << "# voidFraction";
     for (std::size_t k = 0; k < cells_.size(); ++k) os << " probe" << k;
-    os << "  (probability density, bins of width " << 1.0/bins_ << ")\n" << std::setprecision(10);
+    os << '\n' << std::setprecision(10);
     for (int b = 0; b < bins_; ++b)
     {
         os << (b + 0.5)/bins_;

@@ -17,7 +17,7 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 PLOTBED = os.path.normpath(os.path.join(HERE, "..", "..", "bin", "plotBed"))
 PNGS = ("particles.png", "voidFraction.png", "pressureDrop.png", "energyFractions.png",
-        "granularTemperature.png")
+        "granularTemperature.png", "voidFractionHistograms.png")
 
 NX, NY = 20, 40
 W, H = 0.1, 0.4
@@ -205,6 +205,15 @@ def make_case(root, energy_header=ENERGY_HEADER, skip=()):
         table = np.column_stack([values.get(c, rng.uniform(0, 1, m)) for c in cols])
         np.savetxt(os.path.join(pp, "energyBudget.dat"), table, header=" ".join(cols),
                    comments="# ", fmt="%.8g")
+
+    # void-fraction histograms of two probes (optional input: drawn when present)
+    centres = (np.arange(50) + 0.5) / 50
+    dense = np.exp(-0.5 * ((centres - 0.45) / 0.04) ** 2)
+    bubble = np.exp(-0.5 * ((centres - 0.9) / 0.05) ** 2)
+    mix = 0.7 * dense / dense.sum() + 0.3 * bubble / bubble.sum()
+    np.savetxt(os.path.join(pp, "voidFractionHistograms.dat"),
+               np.column_stack([centres, 50 * dense / dense.sum(), 50 * mix]),
+               header="voidFraction probe0 probe1", comments="# ", fmt="%.8g")
     return root
 
 

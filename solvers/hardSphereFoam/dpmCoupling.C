@@ -209,7 +209,7 @@ private:
     //- Layered Ergun pressure drop of the measured bed at the inflow now.
     double ergunBedPressureDrop() const;
     //- Cell form: gas velocity and pressure gradient at the particles from cell values.
-    void setGasForcesFromCells(const volVectorField& U, const volScalarField& p);
+    void setGasForcesFromCells(const volVectorField& U, const volVectorField& gradP);
     //- Face form: the same from face values, with the gas's loss from dragKf, dragKUpf.
     void setGasForcesFromFaces(const volScalarField& p, const surfaceScalarField& alphaPhi);
     //- Internal faces of the mesh in the order of dpm::faceStencil, with their normal's sign.
@@ -921,10 +921,9 @@ void phaseOf<D>::setInletVelocity(const volScalarField& alpha, volVectorField& U
 }
 
 template<int D>
-void phaseOf<D>::setGasForcesFromCells(const volVectorField& U, const volScalarField& p)
+void phaseOf<D>::setGasForcesFromCells(const volVectorField& U, const volVectorField& gradP)
 {
     const auto& part = sim_->particles();
-    const volVectorField gradP(fvc::grad(p));
     const double* u = &U.primitiveField()[0][0];
     const double* gp = &gradP.primitiveField()[0][0];
     // What the gas loses, sum over cells of V (K u - K Up), equals what the particles
@@ -986,11 +985,15 @@ void phaseOf<D>::evolve(const volVectorField& U, const volScalarField& p, const 
     lastAlphaPhi_ = &alphaPhi;
     auto& part = sim_->particles();
     const std::size_t n = part.size();
+    rowDue_ = mesh_.time().value() + 0.5*settings_.deltaT >= nextRow_;
+    // the cell pressure gradient: the cell form's particle force, and a column of the rows
+    tmp<volVectorField> gradP;
+    if (!faceMomentum_ || rowDue_) gradP = fvc::grad(p);
+    if (rowDue_)
     {
-        const volVectorField gradP(fvc::grad(p));
         cellPressureForce_ = 0;
         for (int c = 0; c < grid_.nCells(); ++c)
-            cellPressureForce_ -= cellVolume_*(1.0 - vf_.eps[c])*gradP.primitiveField()[c][D - 1];
+            cellPressureForce_ -= cellVolume_*(1.0 - vf_.eps[c])*gradP().primitiveField()[c][D - 1];
     }
     for (int d = 0; d < D; ++d)
     {
@@ -999,7 +1002,7 @@ void phaseOf<D>::evolve(const volVectorField& U, const volScalarField& p, const 
     }
     gasLoss_ = {};
     particleGain_ = {};
-    if (faceMomentum_) setGasForcesFromFaces(p, alphaPhi); else setGasForcesFromCells(U, p);
+    if (faceMomentum_) setGasForcesFromFaces(p, alphaPhi); else setGasForcesFromCells(U, gradP());
     double mag2 = 0, diff2 = 0;
     for (int d = 0; d < D; ++d)
     {
@@ -1076,14 +1079,15 @@ double phaseOf<D>::ergunBedPressureDrop() const
 template<int D>
 void phaseOf<D>::writeForceBalance()
 {
+    const bool starting = !statisticsStarted_ && mesh_.time().value() + 0.5*settings_.deltaT >= statisticsStart_;
+    if (!starting && !rowDue_) return;      // the snapshot costs a pass over the particles
     const dpm::MomentumSnapshot now = dpm::momentumSnapshot(*sim_);
-    if (!statisticsStarted_ && mesh_.time().value() + 0.5*settings_.deltaT >= statisticsStart_)
+    if (starting)
     {
         statisticsSnapshot_ = now;
         statisticsStarted_ = true;
         if (statisticsStart_ > 0) measureBed("at statisticsStartTime");   // the settled bed
     }
-    rowDue_ = mesh_.time().value() + 0.5*settings_.deltaT >= nextRow_;
     if (!rowDue_) return;
     const dpm::ForceBalance b = dpm::meanForces(lastSnapshot_, now);
     lastSnapshot_ = now;

@@ -9,17 +9,6 @@ using namespace dpmTest;
 
 namespace {
 
-Settings gravityBox(double e, double mu)
-{
-    Settings s = box2D(0.0105, 0.021);
-    s.particleParticle = {e, mu, 0.0};
-    s.particleWall = {e, mu, 0.0};
-    s.minco = 1e-4;
-    s.gravity = {0, -9.81, 0};
-    s.deltaT = 1e-4;
-    return s;
-}
-
 InitialFill fill100()
 {
     InitialFill fill;
@@ -36,7 +25,7 @@ InitialFill fill100()
 // it within the kicks' splitting error (first order in DT), reported beside it.
 TEST(EnergyBudget, SettlingWithoutGasConservesTotalEnergy)
 {
-    Simulation<2> sim = makeSimulation<2>(gravityBox(0.9, 0.2), fill100());
+    Simulation<2> sim = makeSimulation<2>(settlingBox2D(0.9, 0.2, 0.0), fill100());
     const EnergyBudget<2> budget(sim);
     double worst = 0;
     for (int k = 0; k < 1500; ++k)
@@ -61,7 +50,7 @@ TEST(EnergyBudget, SettlingWithoutGasConservesTotalEnergy)
 // e = 1 and mu = 0: collisions dissipate nothing, exactly, and energy is conserved.
 TEST(EnergyBudget, IdealCollisionsDissipateNothing)
 {
-    Settings s = gravityBox(1.0, 0.0);
+    Settings s = settlingBox2D(1.0, 0.0, 0.0);
     s.minco = 0;
     Simulation<2> sim = makeSimulation<2>(s, fill100());
     const EnergyBudget<2> budget(sim);
@@ -77,7 +66,7 @@ TEST(EnergyBudget, IdealCollisionsDissipateNothing)
 // eq. 2.60 and enters the denominator of eq. 2.64; the budget still closes.
 TEST(EnergyBudget, DragWorkIsCountedAsInput)
 {
-    Simulation<2> sim = makeSimulation<2>(gravityBox(0.9, 0.2), fill100());
+    Simulation<2> sim = makeSimulation<2>(settlingBox2D(0.9, 0.2, 0.0), fill100());
     auto& drag = static_cast<ParticleAcceleration<2>&>(sim.addForce(std::make_unique<ParticleAcceleration<2>>("drag")));
     drag.a[0].assign(sim.particles().size(), 0.0);
     drag.a[1].assign(sim.particles().size(), 0.5*9.81);

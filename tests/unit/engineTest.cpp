@@ -138,12 +138,7 @@ TEST(Engine, BadInitialStateIsRefused)
 // (measured: about 36 per particle per step once at rest with DT = 1e-4 s, 10 layers).
 TEST(Engine, SettlingBedComesToRest)
 {
-    Settings s = box2D(0.0105, 0.021);            // not a whole number of diameters wide
-    s.particleParticle = {0.9, 0.2, 0.33};
-    s.particleWall = {0.9, 0.2, 0.33};
-    s.minco = 1e-4;
-    s.gravity = {0, -9.81, 0};
-    s.deltaT = 1e-4;
+    const Settings s = settlingBox2D(0.9, 0.2, 0.33);
     InitialFill fill;
     fill.nParticles = 100;
     fill.granularTemperature = 0.01;

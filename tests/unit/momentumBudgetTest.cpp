@@ -9,17 +9,6 @@ using namespace dpmTest;
 
 namespace {
 
-Settings settlingBox()
-{
-    Settings s = box2D(0.0105, 0.021);            // not a whole number of diameters wide
-    s.particleParticle = {0.9, 0.2, 0.0};
-    s.particleWall = {0.9, 0.2, 0.0};
-    s.minco = 1e-4;
-    s.gravity = {0, -9.81, 0};
-    s.deltaT = 1e-4;
-    return s;
-}
-
 double totalMass(const ParticleStore<2>& p)
 {
     double m = 0;
@@ -53,7 +42,7 @@ TEST(MomentumBudget, FreeFallImpulseIsWeightTimesTime)
 // at rest the floor carries the whole weight (mean momentum change zero).
 TEST(MomentumBudget, FloorCarriesTheWeightOfABedAtRest)
 {
-    Settings s = settlingBox();
+    Settings s = settlingBox2D(0.9, 0.2, 0.0);
     InitialFill fill;
     fill.nParticles = 100;
     fill.granularTemperature = 0.01;

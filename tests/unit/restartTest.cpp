@@ -14,17 +14,6 @@ using namespace dpmTest;
 
 namespace {
 
-Settings frictionalBox()
-{
-    Settings s = box2D(0.0105, 0.021);
-    s.particleParticle = {0.9, 0.2, 0.3};
-    s.particleWall = {0.9, 0.2, 0.3};
-    s.minco = 1e-4;
-    s.gravity = {0, -9.81, 0};
-    s.deltaT = 1e-4;
-    return s;
-}
-
 std::string scratch(const char* name)
 {
     return (std::filesystem::temp_directory_path()/name).string();
@@ -37,7 +26,7 @@ std::string scratch(const char* name)
 // energy budget agree exactly (not to a tolerance).
 TEST(Restart, ContinuesBitIdentically)
 {
-    const Settings s = frictionalBox();
+    const Settings s = settlingBox2D(0.9, 0.2, 0.3);
     InitialFill fill;
     fill.nParticles = 100;
     fill.granularTemperature = 0.01;
@@ -90,7 +79,7 @@ TEST(Restart, IncompleteOrForeignStateIsRefused)
         w.put("sim.clock", std::vector<double>{0, 0, 0, 0, 0});
         w.commit();
     }
-    Simulation<2> sim = makeSimulation<2>(frictionalBox(), InitialFill{});
+    Simulation<2> sim = makeSimulation<2>(settlingBox2D(0.9, 0.2, 0.3), InitialFill{});
     try
     {
         sim.restore(StateReader(file));

@@ -42,6 +42,20 @@ inline dpm::Settings box2D(double L, double H)
     return s;
 }
 
+//- The 2-D settling box of the engine, budget and restart tests: 1.05 x 2.1 cm (not a whole
+//  number of diameters wide), gravity, DT = 1e-4 s, MINCO 1e-4 m/s, the same coefficients
+//  for particle-particle and particle-wall collisions.
+inline dpm::Settings settlingBox2D(double e, double mu, double beta0)
+{
+    dpm::Settings s = box2D(0.0105, 0.021);
+    s.particleParticle = {e, mu, beta0};
+    s.particleWall = {e, mu, beta0};
+    s.minco = 1e-4;
+    s.gravity = {0, -9.81, 0};
+    s.deltaT = 1e-4;
+    return s;
+}
+
 template<int D>
 dpm::Simulation<D> makeSimulation(const dpm::Settings& s, const dpm::InitialFill& fill)
 {

@@ -1,6 +1,7 @@
 // Event-engine benchmark: collisions per wall second, cost scaling with N, and the cost of
 // re-predicting every event after all velocities change. Prints one `name: value` a line.
-#include "dpm/simulation.hpp"
+#include "dpm/models/hardSphere/hardSphereModel.hpp"
+#include "dpm/models/simulation.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -102,7 +103,7 @@ void repredictCost(int threads, double& withHorizon, double& noHorizon)
         for (int k = 0; k < 30; ++k)
         {
             const auto t0 = Clock::now();
-            sim.engine().predictAll(horizon);
+            dpm::eventEngineOf(sim.model()).predictAll(horizon);
             t.push_back(seconds(t0));
         }
         return *std::min_element(t.begin(), t.end());

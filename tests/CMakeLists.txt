@@ -2,27 +2,42 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-set(DPM_UNIT_TESTS
-    collisionTest
-    couplingKernelsTest
-    dragTest
-    dynamicsTest
-    energyBudgetTest
-    eventQueueTest
-    engineTest
-    flowStructureTest
-    fluidizationTest
-    initialParticlesTest
-    kineticTheoryTest
-    momentumBudgetTest
-    particleOutputTest
-    restartTest
+# Unit tests by folder, as dpmLib's: tests/unit/<folder>/<name>.cpp. The engine's folders
+# link dpmEngine alone (no HDF5); the others link dpm.
+set(DPM_UNIT_TESTS_ENGINE
+    core/initialParticlesTest
+    engine/collisionTest
+    engine/dynamicsTest
+    engine/engineTest
+    engine/eventQueueTest
+    engine/kineticTheoryTest
+    coupling/couplingKernelsTest
+    drag/dragTest
+    closures/fluidizationTest
 )
-foreach(name ${DPM_UNIT_TESTS})
-    add_executable(${name} unit/${name}.cpp)
-    target_link_libraries(${name} PRIVATE dpm GTest::gtest_main)
+set(DPM_UNIT_TESTS_FILES
+    diagnostics/energyBudgetTest
+    diagnostics/flowStructureTest
+    diagnostics/momentumBudgetTest
+    io/particleOutputTest
+    io/restartTest
+)
+function(dpm_unit_test path library)
+    get_filename_component(name ${path} NAME)
+    add_executable(${name} unit/${path}.cpp)
+    target_link_libraries(${name} PRIVATE ${library} GTest::gtest_main)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1)
+endfunction()
+foreach(path ${DPM_UNIT_TESTS_ENGINE})
+    dpm_unit_test(${path} dpmEngine)
 endforeach()
+foreach(path ${DPM_UNIT_TESTS_FILES})
+    dpm_unit_test(${path} dpm)
+endforeach()
+# The case tests need the OpenFOAM applications; a sanitizer build has only unit tests.
+if(DPM_SANITIZE)
+    return()
+endif()
 
 # Case-level tests of the OpenFOAM applications (built by Allwmake into platforms/bin).
 set(CASE ${CMAKE_CURRENT_SOURCE_DIR}/cases/caseTest.sh)

@@ -4,8 +4,11 @@
 #include "Switch.H"
 #include "vectorList.H"
 
-#include "dpm/collision.hpp"
-#include "dpm/error.hpp"
+#include "dpm/engine/collision.hpp"
+#include "dpm/core/error.hpp"
+#include "dpm/models/particleModel.hpp"
+
+#include <algorithm>
 
 namespace
 {
@@ -150,12 +153,20 @@ dpm::Settings Foam::dpmDictionary::readSettings
 {
     wordList allowed
     (
-        {"dimension", "domain", "species", "collision", "neighbourList",
+        {"particleModel", "dimension", "domain", "species", "collision", "neighbourList",
          "externalAcceleration", "initialParticles", "nThreads", "progressInterval", "diagnostics"}
     );
     allowed.append(extraKeywords);
     checkKeywords(dict, allowed);
     dpm::Settings s;
+    s.particleModel = dict.getOrDefault<word>("particleModel", word(s.particleModel));
+    const std::vector<std::string> models = dpm::particleModelNames();
+    if (std::find(models.begin(), models.end(), s.particleModel) == models.end())
+    {
+        FatalIOErrorInFunction(dict)
+            << "Unknown particleModel " << s.particleModel << " in " << dict.name()
+            << "; valid models: " << wordList(models.begin(), models.end()) << exit(FatalIOError);
+    }
     s.domain.dimension = dict.get<label>("dimension");
     if (s.domain.dimension != 2 && s.domain.dimension != 3)
     {
@@ -204,6 +215,12 @@ dpm::DiagnosticsSettings Foam::dpmDictionary::readDiagnostics
     for (const label id : dict.getOrDefault<labelList>("tracers", labelList())) d.tracers.push_back(id);
     return d;
 }
+
+Foam::scalar Foam::dpmDictionary::readProgressInterval(const dictionary& dpmProperties)
+{
+    return readInRange(dpmProperties, "progressInterval", 0, GREAT, 10, false);
+}
+
 
 std::map<std::string, double> Foam::dpmDictionary::readCoefficients(const dictionary& dict)
 {

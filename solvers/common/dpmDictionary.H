@@ -18,8 +18,8 @@ SourceFiles
 #include "vector.H"
 #include "wordList.H"
 
-#include "dpm/diagnostics.hpp"
-#include "dpm/settings.hpp"
+#include "dpm/diagnostics/diagnostics.hpp"
+#include "dpm/core/settings.hpp"
 
 #include <map>
 #include <string>
@@ -42,6 +42,9 @@ dpm::Settings readSettings
     scalar deltaT,
     const wordList& extraKeywords = wordList()
 );
+
+//- progressInterval in dpmProperties: wall seconds between progress lines (default 10).
+scalar readProgressInterval(const dictionary& dpmProperties);
 
 //- A dictionary of scalar coefficients (e.g. a drag law's <name>Coeffs) as a map.
 std::map<std::string, double> readCoefficients(const dictionary& dict);

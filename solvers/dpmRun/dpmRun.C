@@ -19,8 +19,8 @@ Description
 #include "uniformDimensionedFields.H"
 
 #include "dpmDictionary.H"
-#include "dpm/error.hpp"
-#include "dpm/particleRun.hpp"
+#include "dpm/core/error.hpp"
+#include "dpm/run/particleRun.hpp"
 
 using namespace Foam;
 
@@ -46,7 +46,7 @@ int main(int argc, char *argv[])
         dpmDictionary::readSettings(dpmProperties, g.value(), runTime.deltaTValue());
     const dpm::InitialFill fill = dpmDictionary::readInitialFill(dpmProperties, settings);
     const dpm::DiagnosticsSettings diagnostics = dpmDictionary::readDiagnostics(dpmProperties);
-    const scalar progressInterval = dpmProperties.getOrDefault<scalar>("progressInterval", 10);
+    const scalar progressInterval = dpmDictionary::readProgressInterval(dpmProperties);
 
     const label nSteps =
         std::llround((runTime.endTime().value() - runTime.startTime().value())/runTime.deltaTValue());

@@ -29,7 +29,8 @@ mesh.setFluxRequired(p.name());
 Info<< "Reading gas properties and particles\n" << endl;
 // Face momentum (pUf/) or cell momentum (pU/), as twoPhaseEulerFoam's PIMPLE switch
 const Switch faceMomentum(pimple.dict().getOrDefault<Switch>("faceMomentum", false));
-dpmCoupling particles(mesh, g, faceMomentum);
+std::unique_ptr<dpmCoupling> particlesPtr(dpmCoupling::New(mesh, g, faceMomentum));
+dpmCoupling& particles = *particlesPtr;
 
 const dimensionedScalar rho("rho", dimDensity, particles.gasDensity());
 const dimensionedScalar nu("nu", dimViscosity, particles.gasViscosity()/particles.gasDensity());
@@ -50,7 +51,6 @@ volScalarField rhoGas
 );
 volScalarField nuGas("nuGas", mu/rhoGas);
 rhoGas.oldTime();
-particles.setGasDensity(rhoGas);
 
 // Read on a restart: the first step's d(alpha)/dt needs the void fraction the last step used
 volScalarField alpha
@@ -103,6 +103,9 @@ surfaceScalarField dragKUpf
     dimensionedScalar(dimDensity*dimVelocity/dimTime, Zero)
 );
 dragKUpf.setOriented();     // a face-normal component, like a flux
+
+// The fields the coupling exchanges with the particles every step
+gasFields exchange{U, p, phi, alpha, alphaf, alphaPhi, dragK, dragKUp, dragKf, dragKUpf, rhoGas};
 
 // Old-time levels from the start, so that a restarted run has the same d/dt terms in its
 // first step as an uninterrupted one

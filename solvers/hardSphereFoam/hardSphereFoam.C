@@ -42,23 +42,15 @@ int main(int argc, char *argv[])
         ++runTime;
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
-        // Particles -> gas: void fraction (eqs. 2.44-2.48) and drag coefficients
+        // Particles -> gas: void fraction (eqs. 2.44-2.48) and the drag coefficients of
+        // the momentum-exchange form the coupling was made with
         particles.voidFraction(alpha);
-        if (faceMomentum)
-        {
-            particles.faceDragCoefficients(alphaPhi, alpha, alphaf, dragKf, dragKUpf);
-            alphaPhi = alphaf*phi;
-        }
-        else
-        {
-            alphaf = fvc::interpolate(alpha);
-            alphaPhi = alphaf*phi;
-            particles.dragCoefficients(U, alpha, dragK, dragKUp);
-        }
+        particles.dragCoefficients(exchange);
         particles.setInletVelocity(alpha, U);
 
         while (pimple.loop())
         {
+            // the gas equations of the form (twoPhaseEulerFoam's faceMomentum switch)
             if (faceMomentum)
             {
                 #include "pUf/UEqn.H"
@@ -80,7 +72,7 @@ int main(int argc, char *argv[])
         }
 
         // Gas -> particles: forces of eq. 2.34, then the collisions of this DT
-        particles.evolve(U, p, alphaPhi);
+        particles.evolve(exchange);
 
         runTime.write();
         particles.write();

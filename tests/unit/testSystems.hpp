@@ -1,6 +1,6 @@
 // Shared set-ups for engine tests: periodic gases, boxes with walls, hand-placed particles.
 #pragma once
-#include "dpm/simulation.hpp"
+#include "dpm/models/simulation.hpp"
 
 #include <cmath>
 

@@ -1,7 +1,7 @@
 // Di Felice drag with a Reynolds-dependent voidage exponent (Table 4.1, eq. 4.2).
 #include "dpm/drag/diFelice.hpp"
 #include "dpm/drag/dragCommon.hpp"
-#include "dpm/error.hpp"
+#include "dpm/core/error.hpp"
 
 #include <sstream>
 

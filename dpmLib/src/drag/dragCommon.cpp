@@ -1,6 +1,6 @@
 // Range checks of the state a drag law is evaluated at.
 #include "dpm/drag/dragCommon.hpp"
-#include "dpm/error.hpp"
+#include "dpm/core/error.hpp"
 
 #include <sstream>
 

@@ -8,7 +8,7 @@
 #include "dpm/drag/kochHill.hpp"
 #include "dpm/drag/modifiedHappel.hpp"
 #include "dpm/drag/wenYu.hpp"
-#include "dpm/error.hpp"
+#include "dpm/core/error.hpp"
 
 #include <algorithm>
 #include <sstream>
@@ -86,7 +86,7 @@ double DragLaw::beta(const DragState& s) const
 double DragLaw::forceCoefficient(const DragState& s) const
 {
     checkDragState(s, name());
-    return sphereVolume(s.diameter)*betaOverSolidsFraction(s);
+    return sphereVolumeOfDiameter(s.diameter)*betaOverSolidsFraction(s);
 }
 
 } // namespace dpm

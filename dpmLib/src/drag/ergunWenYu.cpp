@@ -1,7 +1,7 @@
 // Ergun / Wen-Yu drag switched at a void fraction (eqs. 2.35-2.38).
 #include "dpm/drag/ergunWenYu.hpp"
 #include "dpm/drag/dragCommon.hpp"
-#include "dpm/error.hpp"
+#include "dpm/core/error.hpp"
 
 #include <sstream>
 

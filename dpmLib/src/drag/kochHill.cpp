@@ -1,7 +1,7 @@
 // Koch-Hill Lattice-Boltzmann drag of Table 4.1.
 #include "dpm/drag/kochHill.hpp"
 #include "dpm/drag/dragCommon.hpp"
-#include "dpm/error.hpp"
+#include "dpm/core/error.hpp"
 
 #include <sstream>
 

@@ -1,7 +1,7 @@
 // Wen-Yu drag with a free voidage exponent (eqs. 4.2, 6.4).
 #include "dpm/drag/wenYu.hpp"
 #include "dpm/drag/dragCommon.hpp"
-#include "dpm/error.hpp"
+#include "dpm/core/error.hpp"
 
 #include <sstream>
 

@@ -1,14 +1,12 @@
 // Pieces shared by the drag laws: particle Reynolds number, Schiller-Naumann Cd, Ergun, voidage-function form.
 #pragma once
+#include "dpm/core/geometry.hpp"
 #include "dpm/drag/dragLaw.hpp"
 
 #include <cmath>
 #include <string>
 
 namespace dpm {
-
-//- Volume of a sphere of diameter d.
-inline double sphereVolume(double d) { return M_PI/6.0*d*d*d; }
 
 //- Particle Reynolds number of eq. 2.38, based on the superficial slip eps |u - v|:
 //  Re_p = eps rho_g |u - v| d_p / mu_g.

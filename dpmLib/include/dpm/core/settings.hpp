@@ -1,0 +1,83 @@
+// Plain C++ settings of a particle simulation (what dpmProperties is translated into).
+#pragma once
+#include <array>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace dpm {
+
+//- Collision coefficients of eqs. 2.17-2.19: normal restitution e in [0,1],
+//  friction mu >= 0, tangential restitution beta0 in [0,1].
+struct CollisionCoefficients
+{
+    double e = 1.0;
+    double mu = 0.0;
+    double beta0 = 0.0;
+};
+
+//- A particle species: all particles of one species share radius and density.
+struct Species
+{
+    std::string name = "particles";
+    double radius = 0.5e-3;
+    double density = 1000.0;
+};
+
+//- Axis-aligned box; each direction is either periodic or closed by two plane walls.
+struct DomainSettings
+{
+    int dimension = 3;                       // 2: disks in the x-y plane, 3: spheres
+    std::array<double, 3> lo{0, 0, 0};
+    std::array<double, 3> hi{1, 1, 1};
+    std::array<bool, 3> periodic{false, false, false};
+};
+
+//- Verlet neighbour lists (section 2.3). A pair is listed when the gap between
+//  surfaces is below `skin`. Lists are rebuilt every `updateInterval` and, when
+//  `rebuildOnSkinExit`, a particle's own list is remade as soon as it has moved
+//  skin/2 since its list was made, which makes missed collisions impossible.
+//  Without it a list that was too small is detected at the next rebuild and the
+//  run stops.
+struct NeighbourListSettings
+{
+    double skin = 0.5e-3;
+    double updateInterval = std::numeric_limits<double>::infinity();
+    bool rebuildOnSkinExit = true;
+    int capacity = 0;                   // neighbours per particle; 0: close-packing estimate
+};
+
+struct Settings
+{
+    std::string particleModel = "hardSphere";   // models/particleModel.hpp: how particles move in DT
+    DomainSettings domain;
+    std::vector<Species> species{Species{}};
+    CollisionCoefficients particleParticle;
+    CollisionCoefficients particleWall;
+    double minco = 1e-4;                  // normal impact speed below which e = 1 (m/s)
+    NeighbourListSettings neighbourList;
+    std::array<double, 3> gravity{0, 0, 0};
+    std::array<double, 3> externalAcceleration{0, 0, 0};
+    double deltaT = 1e-4;                 // DT of section 2.2 (s)
+    double maxCollisionsPerParticleStep = 1e4; // stop as inelastic collapse beyond this
+    int nThreads = 0;                     // 0: all available cores
+};
+
+//- How initial particles are placed.
+struct InitialFill
+{
+    enum class Type { randomFill, packedBed, list };
+    Type type = Type::randomFill;
+    std::array<double, 3> regionLo{0, 0, 0};  // randomFill region (defaults to domain)
+    std::array<double, 3> regionHi{0, 0, 0};
+    bool regionGiven = false;
+    long nParticles = 0;                  // or computed from solidsFraction
+    double solidsFraction = 0.0;
+    double granularTemperature = 0.0;     // (m/s)^2: <v'^2>/dimension
+    double packedGap = 0.01;              // packedBed: gap between lattice neighbours / diameter
+    unsigned long seed = 1;
+    int species = 0;
+    std::vector<std::array<double, 3>> positions, velocities;   // Type::list
+};
+
+} // namespace dpm

@@ -1,0 +1,42 @@
+// Tracer particles: position, velocity, acceleration and local void fraction of chosen
+// particles over time, and the Pearson correlation of vertical acceleration with void
+// fraction (chapter 4, section 3.3).
+#pragma once
+#include "dpm/coupling/fluidGrid.hpp"
+#include "dpm/core/particles.hpp"
+#include "dpm/core/state.hpp"
+#include "dpm/io/summary.hpp"
+
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace dpm {
+
+template<int D>
+class Tracers
+{
+public:
+    //- Throws dpm::Error naming an id no particle has.
+    Tracers(const FluidGrid<D>& grid, const ParticleStore<D>& p, const std::vector<long long>& ids,
+            const std::string& dir, double restartTime);
+    void sample(double time, const ParticleStore<D>& p, const std::vector<double>& voidFraction);
+    //- tracerPearsonAccelerationVoidFraction (and the number of samples) in the summary.
+    void finish(Summary& s) const;
+    //- Pearson's r of the samples so far (0 without two distinct samples).
+    double pearson() const;
+    void save(StateSink& w) const;
+    void restore(const StateSource& r);
+
+private:
+    template<class Self> static auto sumEntries(Self& t);
+    const FluidGrid<D>& grid_;
+    std::vector<std::size_t> index_;
+    std::vector<long long> ids_;
+    std::ofstream file_;
+    std::vector<double> lastV_;           // [tracer*D + d]
+    double lastTime_ = -1;
+    double n_ = 0, sx_ = 0, sy_ = 0, sxx_ = 0, syy_ = 0, sxy_ = 0;
+};
+
+} // namespace dpm

@@ -1,0 +1,52 @@
+// Exact run state for restarts: named double and integer arrays in one HDF5 file.
+#pragma once
+#include "dpm/core/state.hpp"
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace dpm {
+
+//- Collects named arrays and writes them (bit-exact, little-endian IEEE doubles and
+//  int64) to `path` + ".tmp", renamed to `path` on commit(): a restart file is never
+//  half-written.
+class StateWriter final : public StateSink
+{
+public:
+    explicit StateWriter(std::string path);
+    ~StateWriter();
+    StateWriter(const StateWriter&) = delete;
+    StateWriter& operator=(const StateWriter&) = delete;
+    using StateSink::put;
+    void put(const std::string& name, const std::vector<double>& values) override;
+    void putInts(const std::string& name, const std::vector<std::int64_t>& values) override;
+    void commit();
+
+private:
+    struct File;
+    std::string path_;
+    std::unique_ptr<File> file_;
+};
+
+//- Reads the arrays of a StateWriter's file; a missing name is a dpm::Error naming it.
+class StateReader final : public StateSource
+{
+public:
+    explicit StateReader(std::string path);
+    ~StateReader();
+    StateReader(const StateReader&) = delete;
+    StateReader& operator=(const StateReader&) = delete;
+    bool has(const std::string& name) const override;
+    std::vector<double> get(const std::string& name) const override;
+    std::vector<std::int64_t> ints(const std::string& name) const override;
+    const std::string& path() const override { return path_; }
+
+private:
+    struct File;
+    std::string path_;
+    std::unique_ptr<File> file_;
+};
+
+} // namespace dpm

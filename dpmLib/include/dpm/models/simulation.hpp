@@ -1,0 +1,78 @@
+// A particle simulation: particles, their particle model and external forces advanced DT by DT.
+#pragma once
+#include "dpm/core/externalForce.hpp"
+#include "dpm/core/initialParticles.hpp"
+#include "dpm/core/particles.hpp"
+#include "dpm/core/settings.hpp"
+#include "dpm/core/state.hpp"
+#include "dpm/models/particleModel.hpp"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace dpm {
+
+//- Throw a dpm::Error naming the setting if any value is out of its range.
+void checkSettings(const Settings& s);
+
+//- Energies of the particle phase at one instant.
+struct EnergySnapshot
+{
+    double kinetic = 0, rotational = 0, potential = 0;
+};
+
+//- Each step (section 2.2): the external forces change all velocities explicitly
+//  (eq. 2.34, first order), then the particle model moves the particles over DT with
+//  their collisions (the event engine for hardSphere).
+template<int D>
+class Simulation
+{
+public:
+    Simulation(const Settings& s, ParticleStore<D> particles, double startTime = 0.0);
+    //- The model holds the particles by reference: a simulation stays where it is made.
+    Simulation(const Simulation&) = delete;
+    Simulation& operator=(const Simulation&) = delete;
+
+    void step();
+    //- Advance the clock by DT keeping every particle where it is, at rest (a frozen bed).
+    void hold();
+    double time() const { return time_; }
+    const Settings& settings() const { return s_; }
+    ParticleStore<D>& particles() { return p_; }
+    const ParticleStore<D>& particles() const { return p_; }
+    const EngineStats& stats() const { return model_->stats(); }
+    ParticleModel<D>& model() { return *model_; }
+    const ParticleModel<D>& model() const { return *model_; }
+    //- Work done by external forces so far.
+    double externalWork() const { return externalWork_; }
+    //- Work and momentum each external force gave the particles so far, by role.
+    const KickResult& forceTotals(ForceRole role) const;
+    //- Roles of the external forces, in the order they are applied.
+    std::vector<ForceRole> forceRoles() const;
+    EnergySnapshot energies() const;
+    //- Everything a restart needs to continue bit-identically: particles, clock (start
+    //  time and step count), engine counters and dissipation, work and impulse of each
+    //  force. Names start with `prefix`.
+    void save(StateSink& w, const std::string& prefix = "sim.") const;
+    //- Replace the state by a saved one (same settings and forces added in the same
+    //  order); the engine is rebuilt around the restored particles.
+    void restore(const StateSource& r, const std::string& prefix = "sim.");
+    //- Add a force applied with the others at the start of every step; returns it.
+    ExternalForce<D>& addForce(std::unique_ptr<ExternalForce<D>> force);
+
+private:
+    Settings s_;
+    ParticleStore<D> p_;
+    std::unique_ptr<ParticleModel<D>> model_;
+    std::vector<std::unique_ptr<ExternalForce<D>>> forces_;
+    std::vector<KickResult> forceTotals_;
+    double time_, startTime_;
+    long steps_ = 0;
+    double externalWork_ = 0;
+};
+
+//- Whether rotation must be modelled: only when some friction coefficient is non-zero.
+bool needsRotation(const Settings& s);
+
+} // namespace dpm

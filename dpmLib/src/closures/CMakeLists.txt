@@ -1,0 +1,2 @@
+# closures: ideal-gas density, Ergun, minimum fluidization and terminal velocity.
+target_sources(dpmEngine PRIVATE fluidization.cpp)

@@ -1,0 +1,199 @@
+// Run-time diagnostics: energy budget and flow-structure rows, particle snapshots.
+#include "dpm/diagnostics/diagnostics.hpp"
+#include "dpm/core/error.hpp"
+#include "dpm/io/timeSeries.hpp"
+
+#include <cstdint>
+#include <filesystem>
+#include <utility>
+#include <iomanip>
+
+namespace dpm {
+
+
+template<int D>
+Diagnostics<D>::Diagnostics(const DiagnosticsSettings& s, const Simulation<D>& sim,
+                            const FluidGrid<D>* grid, const std::string& dir, double restartTime)
+:
+    s_(s), sim_(sim), dir_(dir)
+{
+    if (s_.sampleInterval < 0) throw Error("diagnostics: sampleInterval must be >= 0");
+    if (!s_.any()) return;
+    if (!grid && (!s_.probes.empty() || !s_.tracers.empty()))
+        throw Error("diagnostics: probes and tracers need the gas void fraction (hardSphereFoam)");
+    std::filesystem::create_directories(dir_);
+    grid_ = grid ? *grid : cellsForMeasures();
+    nextSample_ = lastSampleTime_ = sim.time();
+    lastParticleCollisions_ = sim.stats().particleCollisions;
+    if (s_.energyBudget)
+    {
+        budget_ = std::make_unique<EnergyBudget<D>>(sim);
+        energyFile_ = openTimeSeries(dir_ + "/energyBudget.dat", EnergyBudget<D>::columns(), restartTime);
+    }
+    if (s_.flowStructure)
+    {
+        flowFile_ = openTimeSeries(dir_ + "/flowStructure.dat",
+                                   {"time", "theta", "Econv", "Egran", "massCentre", "froudeTheta",
+                                    "froudeDissipation", "solidsFractionFluctuation", "collisionFrequency"},
+                                   restartTime);
+        startFlow_ = flowStructure(cellMotion(grid_, sim.particles()), sim.particles(), D - 1, grid_.lo[D - 1],
+                                   std::abs(sim.settings().gravity[D - 1]));
+        startRotational_ = sim.energies().rotational;
+        startPotential_ = sim.energies().potential;
+        startDissipation_ = sim.stats().dissipation.total();
+    }
+    if (!s_.probes.empty())
+        probes_ = std::make_unique<VoidFractionProbes<D>>(grid_, s_.probes, s_.histogramBins, dir_, restartTime);
+    if (!s_.tracers.empty())
+        tracers_ = std::make_unique<Tracers<D>>(grid_, sim.particles(), s_.tracers, dir_, restartTime);
+    if (s_.particleOutput)
+        series_ = std::make_unique<ParticleSeries>(dir_ + "/particles", restartTime >= 0,
+                                                   restartTime >= 0 ? restartTime : 0.0);
+    if (restartTime < 0) sample(nullptr);                 // a restart has its rows already
+}
+
+//- Without a gas grid: cells of about 10 diameters over the particle domain.
+template<int D>
+FluidGrid<D> Diagnostics<D>::cellsForMeasures() const
+{
+    const auto& dom = sim_.settings().domain;
+    const double h = 20.0*sim_.settings().species[0].radius;
+    std::array<double, D> lo{}, hi{};
+    std::array<int, D> n{};
+    std::array<bool, D> periodic{};
+    for (int d = 0; d < D; ++d)
+    {
+        lo[d] = dom.lo[d];
+        hi[d] = dom.hi[d];
+        n[d] = std::max(1, static_cast<int>((hi[d] - lo[d])/h));
+        periodic[d] = dom.periodic[d];
+    }
+    return FluidGrid<D>(lo, hi, n, periodic);
+}
+
+template<int D>
+void Diagnostics<D>::sample(const std::vector<double>* voidFraction)
+{
+    if (!(s_.energyBudget || s_.flowStructure || probes_ || tracers_)) return;
+    const double t = sim_.time();
+    if (t + 1e-9*sim_.settings().deltaT < nextSample_) return;
+    nextSample_ = t + s_.sampleInterval;
+    if (s_.energyBudget) writeEnergyRow();
+    if (s_.flowStructure) writeFlowRow(voidFraction);
+    if (voidFraction && probes_) probes_->sample(t, *voidFraction);
+    if (voidFraction && tracers_) tracers_->sample(t, sim_.particles(), *voidFraction);
+    lastSampleTime_ = t;
+}
+
+template<int D>
+void Diagnostics<D>::writeEnergyRow()
+{
+    const EnergyBudgetRow r = budget_->now();
+    maxClosure_ = std::max(maxClosure_, std::abs(r.closureError));
+    writeTimeSeriesRow(energyFile_, EnergyBudget<D>::values(r));
+}
+
+template<int D>
+void Diagnostics<D>::writeFlowRow(const std::vector<double>* voidFraction)
+{
+    const auto& p = sim_.particles();
+    lastFlow_ = flowStructure(cellMotion(grid_, p), p, D - 1, grid_.lo[D - 1],
+                              std::abs(sim_.settings().gravity[D - 1]));
+    const EnergySnapshot e = sim_.energies();
+    // eq. 3.6 since the start: E_pot - E_pot^0 is the (negative) change of eq. 2.59
+    lastFroudeDissipation_ = dissipationFroude(sim_.stats().dissipation.total() - startDissipation_,
+                                               lastFlow_.granular - startFlow_.granular,
+                                               e.rotational - startRotational_, e.potential - startPotential_);
+    lastFluctuation_ = voidFraction ? solidsFractionFluctuation(*voidFraction) : 0.0;
+    const double dt = sim_.time() - lastSampleTime_;
+    const long long pp = sim_.stats().particleCollisions;
+    lastFrequency_ = dt > 0 && p.size() > 0 ? 2.0*(pp - lastParticleCollisions_)/(dt*p.size()) : 0.0;
+    lastParticleCollisions_ = pp;
+    writeTimeSeriesRow(flowFile_, {sim_.time(), lastFlow_.theta, lastFlow_.convective, lastFlow_.granular,
+                                   lastFlow_.massCentre, lastFlow_.froude, lastFroudeDissipation_,
+                                   lastFluctuation_, lastFrequency_});
+}
+
+template<int D>
+void Diagnostics<D>::writeParticles()
+{
+    if (series_) series_->write(sim_.particles(), sim_.time());
+}
+
+template<int D>
+void Diagnostics<D>::addTo(Summary& s) const
+{
+    if (budget_)
+    {
+        const EnergyBudgetRow r = budget_->now();
+        const auto names = EnergyBudget<D>::columns();
+        const auto values = EnergyBudget<D>::values(r);
+        for (std::size_t k = 1; k < names.size(); ++k) s.add("energy_" + names[k], values[k]);
+        s.add("energy_maxClosureError", maxClosure_);
+    }
+    if (s_.flowStructure)
+    {
+        s.add("granularTemperature", lastFlow_.theta);
+        s.add("convectiveEnergy", lastFlow_.convective);
+        s.add("granularEnergy", lastFlow_.granular);
+        s.add("bedMassCentre", lastFlow_.massCentre);
+        s.add("froudeTheta", lastFlow_.froude);
+        s.add("froudeDissipation", lastFroudeDissipation_);
+        s.add("solidsFractionFluctuation", lastFluctuation_);
+    }
+    if (series_) s.add("particleSnapshots", static_cast<long long>(series_->times().size()));
+    if (probes_) probes_->finish(s);
+    if (tracers_) tracers_->finish(s);
+}
+
+//- The scalars a restart needs, each with its entry name.
+template<int D>
+template<class Self>
+auto Diagnostics<D>::stateEntries(Self& s)
+{
+    using P = decltype(&s.nextSample_);
+    std::vector<std::pair<std::string, P>> e
+    {
+        {"nextSample", &s.nextSample_}, {"lastSampleTime", &s.lastSampleTime_},
+        {"maxClosureError", &s.maxClosure_}, {"startRotational", &s.startRotational_},
+        {"startPotential", &s.startPotential_}, {"startDissipation", &s.startDissipation_},
+        {"lastFroudeDissipation", &s.lastFroudeDissipation_}, {"lastFluctuation", &s.lastFluctuation_},
+        {"lastFrequency", &s.lastFrequency_}
+    };
+    for (auto [name, f] : {std::pair{"startFlow.", &s.startFlow_}, std::pair{"lastFlow.", &s.lastFlow_}})
+    {
+        const std::string n = name;
+        e.insert(e.end(), {{n + "theta", &f->theta}, {n + "convective", &f->convective},
+                           {n + "granular", &f->granular}, {n + "massCentre", &f->massCentre},
+                           {n + "froude", &f->froude}});
+    }
+    return e;
+}
+
+template<int D>
+void Diagnostics<D>::save(StateSink& w) const
+{
+    putScalars(w, "diagnostics.", stateEntries(*this));
+    w.putInts("diagnostics.lastParticleCollisions", {static_cast<std::int64_t>(lastParticleCollisions_)});
+    if (budget_) budget_->save(w);
+    if (probes_) probes_->save(w);
+    if (tracers_) tracers_->save(w);
+}
+
+template<int D>
+void Diagnostics<D>::restore(const StateSource& r)
+{
+    if (!s_.any()) return;
+    getScalars(r, "diagnostics.", stateEntries(*this));
+    const std::vector<std::int64_t> n = r.ints("diagnostics.lastParticleCollisions");
+    if (n.size() != 1) throw Error("state file " + r.path() + ": diagnostics.lastParticleCollisions is not a single value");
+    lastParticleCollisions_ = n[0];
+    if (budget_) budget_->restore(r);
+    if (probes_) probes_->restore(r);
+    if (tracers_) tracers_->restore(r);
+}
+
+template class Diagnostics<2>;
+template class Diagnostics<3>;
+
+} // namespace dpm

@@ -1,0 +1,113 @@
+// Tracer particles: lookup by id, time series rows, the acceleration-void fraction correlation.
+#include "dpm/diagnostics/tracers.hpp"
+#include "dpm/core/error.hpp"
+#include "dpm/io/timeSeries.hpp"
+
+#include <array>
+#include <cmath>
+#include <utility>
+
+namespace dpm {
+
+template<int D>
+Tracers<D>::Tracers(const FluidGrid<D>& grid, const ParticleStore<D>& p, const std::vector<long long>& ids,
+                    const std::string& dir, double restartTime)
+:
+    grid_(grid), ids_(ids)
+{
+    for (long long id : ids)
+    {
+        std::size_t i = 0;
+        while (i < p.size() && p.id[i] != id) ++i;
+        if (i == p.size())
+            throw Error("diagnostics: tracer id " + std::to_string(id) + " is not a particle (ids 0 to "
+                        + std::to_string(p.size() - 1) + ")");
+        index_.push_back(i);
+    }
+    if (ids.empty()) return;
+    std::vector<std::string> columns{"time", "id"};
+    for (const char* q : {"x", "v", "a"})
+        for (int d = 0; d < D; ++d) columns.push_back(std::string(q) + "xyz"[d]);
+    columns.push_back("voidFraction");
+    file_ = openTimeSeries(dir + "/tracers.dat", columns, restartTime);
+}
+
+template<int D>
+void Tracers<D>::sample(double time, const ParticleStore<D>& p, const std::vector<double>& voidFraction)
+{
+    if (index_.empty()) return;
+    const bool haveLast = lastTime_ >= 0 && time > lastTime_;
+    lastV_.resize(index_.size()*D);
+    for (std::size_t k = 0; k < index_.size(); ++k)
+    {
+        const std::size_t i = index_[k];
+        std::array<double, D> x{};
+        for (int d = 0; d < D; ++d) x[d] = p.r[d][i];
+        const int c = grid_.cellOf(x);
+        const double eps = c >= 0 ? voidFraction[c] : 1.0;
+        std::vector<double> row{time, static_cast<double>(ids_[k])};
+        for (int d = 0; d < D; ++d) row.push_back(x[d]);
+        for (int d = 0; d < D; ++d) row.push_back(p.v[d][i]);
+        for (int d = 0; d < D; ++d)
+            row.push_back(haveLast ? (p.v[d][i] - lastV_[k*D + d])/(time - lastTime_) : 0.0);
+        row.push_back(eps);
+        if (haveLast)
+        {
+            const double a = row[2 + 2*D + D - 1];           // vertical acceleration
+            n_ += 1; sx_ += a; sy_ += eps; sxx_ += a*a; syy_ += eps*eps; sxy_ += a*eps;
+        }
+        for (int d = 0; d < D; ++d) lastV_[k*D + d] = p.v[d][i];
+        writeTimeSeriesRow(file_, row);
+    }
+    lastTime_ = time;
+}
+
+template<int D>
+double Tracers<D>::pearson() const
+{
+    const double vx = n_*sxx_ - sx_*sx_, vy = n_*syy_ - sy_*sy_;
+    return vx > 0 && vy > 0 ? (n_*sxy_ - sx_*sy_)/std::sqrt(vx*vy) : 0.0;
+}
+
+template<int D>
+void Tracers<D>::finish(Summary& s) const
+{
+    if (index_.empty()) return;
+    s.add("tracerPearsonAccelerationVoidFraction", pearson());
+    s.add("tracerSamples", n_);
+}
+
+//- The running sums of the correlation, each with its entry name.
+template<int D>
+template<class Self>
+auto Tracers<D>::sumEntries(Self& t)
+{
+    using P = decltype(&t.n_);
+    return std::array<std::pair<const char*, P>, 7>
+    {{
+        {"lastTime", &t.lastTime_}, {"samples", &t.n_}, {"sumX", &t.sx_}, {"sumY", &t.sy_},
+        {"sumXX", &t.sxx_}, {"sumYY", &t.syy_}, {"sumXY", &t.sxy_}
+    }};
+}
+
+template<int D>
+void Tracers<D>::save(StateSink& w) const
+{
+    if (index_.empty()) return;
+    w.put("tracers.last", lastV_);
+    putScalars(w, "tracers.", sumEntries(*this));
+}
+
+template<int D>
+void Tracers<D>::restore(const StateSource& r)
+{
+    if (index_.empty()) return;
+    lastV_ = r.get("tracers.last");
+    if (lastV_.size() != index_.size()*D) throw Error("state file " + r.path() + ": saved with other tracers");
+    getScalars(r, "tracers.", sumEntries(*this));
+}
+
+template class Tracers<2>;
+template class Tracers<3>;
+
+} // namespace dpm

@@ -1,0 +1,494 @@
+// Event-driven engine: per-particle next events, lazy moves, stale-event invalidation.
+#include "dpm/engine/eventEngine.hpp"
+#include "dpm/engine/collision.hpp"
+#include "dpm/engine/dynamics.hpp"
+#include "dpm/core/error.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace dpm {
+
+namespace {
+
+//- Partner codes of an event: >= 0 is a particle, walls are -1 - w.
+constexpr int noEvent = -1000;
+constexpr int skinEvent = -999;
+constexpr int wallCode(int w) { return -1 - w; }
+constexpr int wallOf(int code) { return -1 - code; }
+
+double secondsSince(std::chrono::steady_clock::time_point t0)
+{
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+struct Candidate { double time = never; int partner = noEvent; };
+
+} // namespace
+
+template<int D, bool Rough>
+class HardSphereEngine final : public EventEngine<D>
+{
+public:
+    HardSphereEngine(ParticleStore<D>& p, const Settings& s, double startTime);
+
+    void advanceTo(double tEnd) override;
+    void predictAll(double horizon) override;
+    void rebuildLists(double time) override;
+    const EngineStats& stats() const override { return stats_; }
+    void setStats(const EngineStats& s) override { stats_ = s; }
+    double time() const override { return now_; }
+    void checkNoOverlap() const override;
+
+private:
+    // free flight
+    void advance(int i, double T);
+    struct Hot;
+    double pairTimeOf(const Hot& a, const Hot& b, double horizon, bool& overlapped) const;
+    double pairTime(int i, int j, double horizon, bool& overlapped) const;
+    Candidate ownEvent(int i, double horizon) const;
+    Candidate bestEvent(int i, double horizon, bool& overlapped) const;
+    // event handling
+    void processTop(double horizon);
+    Body<D> body(int k) const;
+    void storeBody(const Body<D>& b, int k);
+    void collidePair(int i, int j);
+    void collideWall(int i, int w);
+    void predictAndImprove(int i, double horizon);
+    void setEvent(int i, const Candidate& c);
+    void checkListDisplacement(double T) const;
+    [[noreturn]] void overlapError(int i, int j, double T) const;
+
+    ParticleStore<D>& p_;
+    Settings s_;
+    Box<D> box_;
+    NeighbourList<D> nlist_;
+    EventQueue queue_;
+    //- Hot per-particle state, one cache line for disks: position at time t, velocity,
+    //  radius and the list centre. Loaded from the store before a step, written back after.
+    struct alignas(64) Hot
+    {
+        double r[D], v[D], t, R, rb[D];
+        double at(int d, double T) const { return r[d] + v[d]*(T - t); }
+    };
+    void load();
+    void store();
+    std::vector<Hot> h_;
+    std::array<std::vector<double>, D> centres_;   // scratch for global list builds
+    std::vector<double> evTime_;
+    std::vector<int> evPartner_;
+    std::vector<unsigned> evPartnerCount_, count_;
+    double now_, nextRebuild_, maxRadius_ = 0, halfSkin2_;
+    bool buildRequested_ = true;
+    std::int64_t collisionsThisStep_ = 0;
+    EngineStats stats_;
+};
+
+template<int D, bool Rough>
+HardSphereEngine<D, Rough>::HardSphereEngine(ParticleStore<D>& p, const Settings& s, double startTime)
+:
+    p_(p), s_(s), box_(s.domain), now_(startTime), nextRebuild_(startTime),
+    halfSkin2_(0.25*s.neighbourList.skin*s.neighbourList.skin)
+{
+    const int n = static_cast<int>(p_.size());
+    double minRadius = p_.radius.empty() ? 1.0 : p_.radius[0];
+    for (double R : p_.radius) { maxRadius_ = std::max(maxRadius_, R); minRadius = std::min(minRadius, R); }
+    const int capacity = s.neighbourList.capacity > 0 ? s.neighbourList.capacity
+        : defaultNeighbourCapacity(D, minRadius, maxRadius_, s.neighbourList.skin);
+    nlist_.init(box_, n, capacity, maxRadius_, s.neighbourList.skin);
+    h_.resize(n);
+    for (int d = 0; d < D; ++d) centres_[d].assign(n, 0.0);
+    load();
+    evTime_.assign(n, never);
+    evPartner_.assign(n, noEvent);
+    evPartnerCount_.assign(n, 0);
+    count_.assign(n, 0);
+}
+
+template<int D, bool Rough>
+void HardSphereEngine<D, Rough>::load()
+{
+    for (std::size_t i = 0; i < h_.size(); ++i)
+    {
+        Hot& h = h_[i];
+        for (int d = 0; d < D; ++d) { h.r[d] = p_.r[d][i]; h.v[d] = p_.v[d][i]; }
+        h.t = p_.t[i];
+        h.R = p_.radius[i];
+    }
+}
+
+template<int D, bool Rough>
+void HardSphereEngine<D, Rough>::store()
+{
+    for (std::size_t i = 0; i < h_.size(); ++i)
+    {
+        const Hot& h = h_[i];
+        for (int d = 0; d < D; ++d) { p_.r[d][i] = h.r[d]; p_.v[d][i] = h.v[d]; }
+        p_.t[i] = h.t;
+    }
+}
+
+template<int D, bool Rough>
+void HardSphereEngine<D, Rough>::advance(int i, double T)
+{
+    const double dt = T - h_[i].t;
+    for (int d = 0; d < D; ++d)
+    {
+        double x = h_[i].r[d] + h_[i].v[d]*dt;
+        const double shift = box_.wrapShift(d, x);
+        h_[i].r[d] = x + shift;
+        h_[i].rb[d] += shift;
+    }
+    h_[i].t = T;
+}
+
+// Pure function of the two particles' stored states (reference time max(t_i, t_j)),
+// so the result does not depend on when, or from which side, it is computed.
+template<int D, bool Rough>
+[[gnu::always_inline]] inline double HardSphereEngine<D, Rough>::pairTimeOf(const Hot& a, const Hot& b,
+                                                  double horizon, bool& overlapped) const
+{
+    const double tref = a.t > b.t ? a.t : b.t;
+    double rr = 0, rv = 0, vv = 0;
+    for (int d = 0; d < D; ++d)
+    {
+        const double dx = box_.minImage(d, (a.r[d] + a.v[d]*(tref - a.t)) - (b.r[d] + b.v[d]*(tref - b.t)));
+        const double dv = a.v[d] - b.v[d];
+        rr += dx*dx; rv += dx*dv; vv += dv*dv;
+    }
+    const double sigma = a.R + b.R;
+    bool over = false;
+    const double dt = pairCollisionTime(rr, rv, vv, sigma*sigma, horizon - tref, over);
+    if (over) overlapped = true;
+    // a collision after the horizon is never processed before everything is re-predicted,
+    // so it is dropped here: no queue updates for it
+    return tref + dt <= horizon ? tref + dt : never;
+}
+
+template<int D, bool Rough>
+double HardSphereEngine<D, Rough>::pairTime(int i, int j, double horizon, bool& overlapped) const
+{
+    return pairTimeOf(h_[i], h_[j], horizon, overlapped);
+}
+
+template<int D, bool Rough>
+Candidate HardSphereEngine<D, Rough>::ownEvent(int i, double horizon) const
+{
+    Candidate best;
+    const double ti = h_[i].t, R = h_[i].R;
+    for (int w = 0; w < Box<D>::nWallsMax; ++w)
+    {
+        if (!box_.hasWall(w)) continue;
+        const int d = w/2;
+        const double dt = wallCollisionTime(box_.wallDistance(w, h_[i].r[d]) - R,
+                                            Box<D>::wallApproach(w, h_[i].v[d]));
+        if (ti + dt < best.time) best = {ti + dt, wallCode(w)};
+    }
+    if (s_.neighbourList.rebuildOnSkinExit)
+    {
+        double dd = 0, dv = 0, vv = 0;
+        for (int d = 0; d < D; ++d)
+        {
+            const double x = h_[i].r[d] - h_[i].rb[d], v = h_[i].v[d];
+            dd += x*x; dv += x*v; vv += v*v;
+        }
+        // |d + v h| <= |d| + |v| h, and (|d| + |v| h)^2 <= 2 (dd + vv h^2): no sqrt needed
+        const double h = horizon - ti;
+        if (2.0*(dd + vv*h*h) >= halfSkin2_)
+        {
+            const double dt = exitTime(dd, dv, vv, halfSkin2_);
+            if (ti + dt < best.time) best = {ti + dt, skinEvent};
+        }
+    }
+    if (best.time > horizon) best = Candidate{};
+    return best;
+}
+
+template<int D, bool Rough>
+Candidate HardSphereEngine<D, Rough>::bestEvent(int i, double horizon, bool& overlapped) const
+{
+    Candidate best = ownEvent(i, horizon);
+    const Hot& a = h_[i];
+    for (const int* k = nlist_.begin(i); k != nlist_.end(i); ++k)
+    {
+        const double tc = pairTimeOf(a, h_[*k], horizon, overlapped);
+        if (tc < best.time) best = {tc, *k};
+    }
+    return best;
+}
+
+template<int D, bool Rough>
+void HardSphereEngine<D, Rough>::setEvent(int i, const Candidate& c)
+{
+    evTime_[i] = c.time;
+    evPartner_[i] = c.partner;
+    evPartnerCount_[i] = c.partner >= 0 ? count_[c.partner] : 0;
+}
+
+template<int D, bool Rough>
+void HardSphereEngine<D, Rough>::predictAll(double horizon)
+{
+    const auto t0 = std::chrono::steady_clock::now();
+    const int n = static_cast<int>(p_.size());
+    std::atomic<int> overlapI{-1};
+    #pragma omp parallel for schedule(static)
+    for (int i = 0; i < n; ++i)
+    {
+        bool overlapped = false;
+        const Candidate c = bestEvent(i, horizon, overlapped);
+        if (overlapped) overlapI = i;
+        evTime_[i] = c.time;
+        evPartner_[i] = c.partner;
+        evPartnerCount_[i] = c.partner >= 0 ? count_[c.partner] : 0;
+    }
+    if (overlapI >= 0)
+    {
+        const int i = overlapI;
+        for (const int* k = nlist_.begin(i); k != nlist_.end(i); ++k)
+        {
+            bool over = false;
+            pairTime(i, *k, never, over);
+            if (over) overlapError(i, *k, std::max(h_[i].t, h_[*k].t));
+        }
+    }
+    queue_.assign(evTime_);
+    stats_.pairPredictions += static_cast<std::int64_t>(nlist_.totalEntries());
+    stats_.predictSeconds += secondsSince(t0);
+}
+
+template<int D, bool Rough>
+void HardSphereEngine<D, Rough>::predictAndImprove(int i, double horizon)
+{
+    Candidate best = ownEvent(i, horizon);
+    bool overlapped = false;
+    const Hot& a = h_[i];
+    for (const int* k = nlist_.begin(i); k != nlist_.end(i); ++k)
+    {
+        const int j = *k;
+        const double tc = pairTimeOf(a, h_[j], horizon, overlapped);
+        if (overlapped) overlapError(i, j, now_);
+        if (tc == never) continue;
+        if (tc < best.time) best = {tc, j};
+        if (tc < evTime_[j])
+        {
+            setEvent(j, {tc, i});
+            queue_.update(j, tc);
+        }
+    }
+    setEvent(i, best);
+    queue_.update(i, best.time);
+}
+
+template<int D, bool Rough>
+void HardSphereEngine<D, Rough>::checkListDisplacement(double T) const
+{
+    const double limit2 = halfSkin2_;
+    for (std::size_t i = 0; i < p_.size(); ++i)
+    {
+        double dd = 0;
+        for (int d = 0; d < D; ++d)
+        {
+            const double x = h_[i].at(d, T) - h_[i].rb[d];
+            dd += x*x;
+        }
+        if (dd > limit2)
+        {
+            std::ostringstream os;
+            os << "neighbour list too small: particle " << p_.id[i] << " moved " << std::sqrt(dd)
+               << " m since the last list update at t <= " << T << " s, more than skin/2 = "
+               << std::sqrt(limit2) << " m, so collisions may have been missed. Increase "
+               << "neighbourList skin, decrease updateInterval or set rebuildOnSkinExit yes";
+            throw Error(os.str());
+        }
+    }
+}
+
+template<int D, bool Rough>
+void HardSphereEngine<D, Rough>::rebuildLists(double T)
+{
+    const auto t0 = std::chrono::steady_clock::now();
+    if (!buildRequested_ && !s_.neighbourList.rebuildOnSkinExit) checkListDisplacement(T);
+    for (std::size_t i = 0; i < h_.size(); ++i)
+        for (int d = 0; d < D; ++d) { h_[i].rb[d] = h_[i].at(d, T); centres_[d][i] = h_[i].rb[d]; }
+    nlist_.buildAll(centres_, p_.radius);
+    buildRequested_ = false;
+    ++stats_.listBuilds;
+    stats_.listSeconds += secondsSince(t0);
+}
+
+template<int D, bool Rough>
+Body<D> HardSphereEngine<D, Rough>::body(int k) const
+{
+    Body<D> b;
+    for (int d = 0; d < D; ++d) b.v[d] = h_[k].v[d];
+    if constexpr (Rough) for (int c = 0; c < rotationComponents<D>; ++c) b.omega[c] = p_.omega[c][k];
+    b.invMass = p_.invMass[k];
+    b.invInertia = 1.0/p_.inertia[k];
+    b.radius = h_[k].R;
+    return b;
+}
+
+template<int D, bool Rough>
+void HardSphereEngine<D, Rough>::storeBody(const Body<D>& b, int k)
+{
+    for (int d = 0; d < D; ++d) h_[k].v[d] = b.v[d];
+    if constexpr (Rough) for (int c = 0; c < rotationComponents<D>; ++c) p_.omega[c][k] = b.omega[c];
+}
+
+template<int D, bool Rough>
+void HardSphereEngine<D, Rough>::collidePair(int i, int j)
+{
+    Vec<D> n;
+    for (int d = 0; d < D; ++d) n[d] = box_.minImage(d, h_[i].r[d] - h_[j].r[d]);
+    n.normalize();
+    Body<D> a = body(i), b = body(j);
+    const auto out = collide<D, Rough>(a, b, n, s_.particleParticle, s_.minco);
+    storeBody(a, i);
+    storeBody(b, j);
+    stats_.dissipation.particleNormal += out.dissipatedNormal;
+    stats_.dissipation.particleTangential += out.dissipatedTangential;
+    ++stats_.particleCollisions;
+}
+
+template<int D, bool Rough>
+void HardSphereEngine<D, Rough>::collideWall(int i, int w)
+{
+    Vec<D> n = Vec<D>::Zero();
+    n[w/2] = Box<D>::wallNormalSign(w);
+    Body<D> a = body(i), wall;
+    const auto out = collide<D, Rough>(a, wall, n, s_.particleWall, s_.minco);
+    storeBody(a, i);
+    stats_.dissipation.wallNormal += out.dissipatedNormal;
+    stats_.dissipation.wallTangential += out.dissipatedTangential;
+    for (int d = 0; d < D; ++d) stats_.wallImpulse[w][d] += out.J[d];
+    ++stats_.wallCollisions;
+}
+
+template<int D, bool Rough>
+void HardSphereEngine<D, Rough>::processTop(double horizon)
+{
+    const int i = queue_.top();
+    const double T = queue_.topTime();
+    const int partner = evPartner_[i];
+    now_ = std::max(now_, T);
+    if (partner >= 0)
+    {
+        if (count_[partner] != evPartnerCount_[i])
+        {
+            ++stats_.staleEvents;
+            bool overlapped = false;
+            const Candidate c = bestEvent(i, horizon, overlapped);
+            if (overlapped) overlapError(i, c.partner >= 0 ? c.partner : i, now_);
+            setEvent(i, c);
+            queue_.update(i, c.time);
+            return;
+        }
+        advance(i, T);
+        advance(partner, T);
+        collidePair(i, partner);
+        ++count_[i];
+        ++count_[partner];
+        predictAndImprove(i, horizon);
+        predictAndImprove(partner, horizon);
+    }
+    else if (partner == skinEvent)
+    {
+        // i left its skin sphere: remake its list around where it is now
+        ++stats_.forcedListBuilds;
+        std::array<double, D> x{};
+        for (int d = 0; d < D; ++d) { x[d] = h_[i].at(d, T); h_[i].rb[d] = x[d]; }
+        nlist_.relocate(i, x, p_.radius);
+        predictAndImprove(i, horizon);
+        return;
+    }
+    else
+    {
+        advance(i, T);
+        collideWall(i, wallOf(partner));
+        ++count_[i];
+        predictAndImprove(i, horizon);
+    }
+    if (++collisionsThisStep_ > s_.maxCollisionsPerParticleStep*static_cast<double>(p_.size()))
+    {
+        std::ostringstream os;
+        os << "inelastic collapse: more than " << s_.maxCollisionsPerParticleStep
+           << " collisions per particle in the step ending at " << horizon << " s (last: particle "
+           << p_.id[i] << " at t = " << T << " s). Raise minco (now " << s_.minco
+           << " m/s) or maxCollisionsPerParticleStep";
+        throw Error(os.str());
+    }
+}
+
+template<int D, bool Rough>
+void HardSphereEngine<D, Rough>::advanceTo(double tEnd)
+{
+    load();                 // velocities may have been changed by external forces
+    collisionsThisStep_ = 0;
+    while (true)
+    {
+        if (buildRequested_ || now_ >= nextRebuild_)
+        {
+            rebuildLists(now_);
+            nextRebuild_ = now_ + s_.neighbourList.updateInterval;
+        }
+        const double horizon = std::min(tEnd, nextRebuild_);
+        predictAll(horizon);
+        const auto t0 = std::chrono::steady_clock::now();
+        while (queue_.topTime() <= horizon) processTop(horizon);
+        stats_.eventSeconds += secondsSince(t0);
+        now_ = horizon;
+        if (horizon >= tEnd) break;
+    }
+    for (int i = 0; i < static_cast<int>(p_.size()); ++i) advance(i, tEnd);
+    store();
+    if (!s_.neighbourList.rebuildOnSkinExit) checkListDisplacement(tEnd);
+    stats_.maxCollisionsInStep = std::max(stats_.maxCollisionsInStep, collisionsThisStep_);
+    ++stats_.steps;
+}
+
+template<int D, bool Rough>
+void HardSphereEngine<D, Rough>::checkNoOverlap() const
+{
+    for (int i = 0; i < static_cast<int>(p_.size()); ++i)
+        for (const int* k = nlist_.begin(i); k != nlist_.end(i); ++k)
+        {
+            bool over = false;
+            pairTime(i, *k, never, over);
+            if (over) overlapError(i, *k, std::max(h_[i].t, h_[*k].t));
+        }
+}
+
+template<int D, bool Rough>
+void HardSphereEngine<D, Rough>::overlapError(int i, int j, double T) const
+{
+    double rr = 0;
+    for (int d = 0; d < D; ++d)
+    {
+        const double dx = box_.minImage(d, h_[i].at(d, T) - h_[j].at(d, T));
+        rr += dx*dx;
+    }
+    const double sigma = h_[i].R + h_[j].R;
+    std::ostringstream os;
+    os << "particles " << p_.id[i] << " and " << p_.id[j] << " overlap at t = " << T
+       << " s (centre distance " << std::sqrt(rr) << " m, contact distance " << sigma
+       << " m): a collision was missed. Increase neighbourList skin or set rebuildOnSkinExit yes"
+       << " (or check the initial particle positions)";
+    throw Error(os.str());
+}
+
+template<int D>
+std::unique_ptr<EventEngine<D>> makeEventEngine(ParticleStore<D>& particles, const Settings& s,
+                                                double startTime)
+{
+    if (particles.rotating)
+        return std::make_unique<HardSphereEngine<D, true>>(particles, s, startTime);
+    return std::make_unique<HardSphereEngine<D, false>>(particles, s, startTime);
+}
+
+template std::unique_ptr<EventEngine<2>> makeEventEngine(ParticleStore<2>&, const Settings&, double);
+template std::unique_ptr<EventEngine<3>> makeEventEngine(ParticleStore<3>&, const Settings&, double);
+
+} // namespace dpm

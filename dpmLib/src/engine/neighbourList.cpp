@@ -1,0 +1,204 @@
+// Neighbour lists: cell-grid binning of list centres, global builds and local relocations.
+#include "dpm/engine/neighbourList.hpp"
+#include "dpm/core/error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace dpm {
+
+int defaultNeighbourCapacity(int dimension, double minRadius, double maxRadius, double skin)
+{
+    const double reach = (2.0*maxRadius + skin + minRadius)/minRadius;
+    const double packing = dimension == 2 ? 0.907 : 0.741;
+    return static_cast<int>(std::ceil(packing*std::pow(reach, dimension))) + 4;
+}
+
+template<int D>
+void NeighbourList<D>::init(const Box<D>& box, int n, int capacity, double maxRadius, double skin)
+{
+    box_ = box;
+    skin_ = skin;
+    capacity_ = capacity;
+    const double cutoff = 2.0*maxRadius + skin;
+    int nTotal = 1;
+    for (int d = 0; d < D; ++d)
+    {
+        if (box.periodic[d] && box.length[d] < 2.0*cutoff)
+        {
+            std::ostringstream os;
+            os << "periodic direction " << d << " is " << box.length[d]
+               << " m long, less than two neighbour cutoffs (2 x " << cutoff
+               << " m): enlarge the box or reduce neighbourList skin";
+            throw Error(os.str());
+        }
+        nCells_[d] = std::max(1, static_cast<int>(std::floor(box.length[d]/cutoff)));
+        invCellSize_[d] = nCells_[d]/box.length[d];
+        nTotal *= nCells_[d];
+        c_[d].assign(n, 0.0);
+    }
+    head_.assign(nTotal, -1);
+    next_.assign(n, -1);
+    prev_.assign(n, -1);
+    cellOf_.assign(n, -1);
+    list_.assign(static_cast<std::size_t>(n)*capacity_, -1);
+    count_.assign(n, 0);
+    total_ = 0;
+}
+
+template<int D>
+int NeighbourList<D>::cellIndex(const std::array<double, D>& x) const
+{
+    int c = 0;
+    for (int d = D - 1; d >= 0; --d)
+    {
+        const int k = std::clamp(static_cast<int>((x[d] - box_.lo[d])*invCellSize_[d]), 0, nCells_[d] - 1);
+        c = c*nCells_[d] + k;
+    }
+    return c;
+}
+
+template<int D>
+void NeighbourList<D>::insertInCell(int i, int cell)
+{
+    cellOf_[i] = cell;
+    prev_[i] = -1;
+    next_[i] = head_[cell];
+    if (head_[cell] >= 0) prev_[head_[cell]] = i;
+    head_[cell] = i;
+}
+
+template<int D>
+void NeighbourList<D>::removeFromCell(int i)
+{
+    if (prev_[i] >= 0) next_[prev_[i]] = next_[i];
+    else head_[cellOf_[i]] = next_[i];
+    if (next_[i] >= 0) prev_[next_[i]] = prev_[i];
+}
+
+template<int D>
+template<class Visit>
+void NeighbourList<D>::forEachNear(int i, Visit&& visit) const
+{
+    std::array<int, D> k{};
+    int c = cellOf_[i];
+    for (int d = 0; d < D; ++d) { k[d] = c % nCells_[d]; c /= nCells_[d]; }
+    std::array<std::array<int, 3>, D> nb{};
+    std::array<int, D> nNb{};
+    for (int d = 0; d < D; ++d)
+        for (int o = -1; o <= 1; ++o)
+        {
+            int kk = k[d] + o;
+            if (box_.periodic[d]) kk = (kk + nCells_[d]) % nCells_[d];
+            else if (kk < 0 || kk >= nCells_[d]) continue;
+            if (std::find(nb[d].begin(), nb[d].begin() + nNb[d], kk) == nb[d].begin() + nNb[d])
+                nb[d][nNb[d]++] = kk;
+        }
+    std::array<int, D> idx{};
+    while (true)
+    {
+        int cell = 0;
+        for (int d = D - 1; d >= 0; --d) cell = cell*nCells_[d] + nb[d][idx[d]];
+        for (int j = head_[cell]; j >= 0; j = next_[j]) if (j != i) visit(j);
+        int d = 0;
+        while (d < D && ++idx[d] == nNb[d]) { idx[d] = 0; ++d; }
+        if (d == D) break;
+    }
+}
+
+template<int D>
+void NeighbourList<D>::findNeighbours(int i, const std::vector<double>& radius, std::vector<int>& out) const
+{
+    out.clear();
+    forEachNear(i, [&](int j)
+    {
+        double r2 = 0;
+        for (int d = 0; d < D; ++d)
+        {
+            const double dx = box_.minImage(d, c_[d][i] - c_[d][j]);
+            r2 += dx*dx;
+        }
+        const double cut = radius[i] + radius[j] + skin_;
+        if (r2 < cut*cut) out.push_back(j);
+    });
+}
+
+template<int D>
+void NeighbourList<D>::overflow(int i) const
+{
+    std::ostringstream os;
+    os << "neighbour list too small for the particles: particle " << i << " has more than "
+       << capacity_ << " neighbours within the skin. Raise neighbourList size or lower skin";
+    throw Error(os.str());
+}
+
+template<int D>
+void NeighbourList<D>::add(int i, int j)
+{
+    if (count_[i] == capacity_) overflow(i);
+    list_[static_cast<std::size_t>(i)*capacity_ + count_[i]++] = j;
+    ++total_;
+}
+
+template<int D>
+void NeighbourList<D>::remove(int i, int j)
+{
+    int* first = list_.data() + static_cast<std::size_t>(i)*capacity_;
+    int* last = first + count_[i] - 1;
+    int* it = std::find(first, last + 1, j);
+    if (it > last) return;
+    *it = *last;
+    --count_[i];
+    --total_;
+}
+
+template<int D>
+void NeighbourList<D>::buildAll(const std::array<std::vector<double>, D>& c, const std::vector<double>& radius)
+{
+    const int n = static_cast<int>(radius.size());
+    std::fill(head_.begin(), head_.end(), -1);
+    for (int i = n - 1; i >= 0; --i)
+    {
+        std::array<double, D> x{};
+        for (int d = 0; d < D; ++d) { x[d] = c[d][i] + box_.wrapShift(d, c[d][i]); c_[d][i] = x[d]; }
+        insertInCell(i, cellIndex(x));
+    }
+    int overflowed = -1;
+    #pragma omp parallel
+    {
+        std::vector<int> found;
+        #pragma omp for schedule(static)
+        for (int i = 0; i < n; ++i)
+        {
+            findNeighbours(i, radius, found);
+            if (static_cast<int>(found.size()) > capacity_) { overflowed = i; continue; }
+            std::sort(found.begin(), found.end());
+            std::copy(found.begin(), found.end(), list_.begin() + static_cast<std::size_t>(i)*capacity_);
+            count_[i] = static_cast<int>(found.size());
+        }
+    }
+    if (overflowed >= 0) overflow(overflowed);
+    total_ = 0;
+    for (int i = 0; i < n; ++i) total_ += count_[i];
+}
+
+template<int D>
+void NeighbourList<D>::relocate(int i, const std::array<double, D>& x, const std::vector<double>& radius)
+{
+    for (const int* k = begin(i); k != end(i); ++k) remove(*k, i);
+    total_ -= count_[i];
+    count_[i] = 0;
+    std::array<double, D> w{};
+    for (int d = 0; d < D; ++d) { w[d] = x[d] + box_.wrapShift(d, x[d]); c_[d][i] = w[d]; }
+    const int cell = cellIndex(w);
+    if (cell != cellOf_[i]) { removeFromCell(i); insertInCell(i, cell); }
+    static thread_local std::vector<int> found;
+    findNeighbours(i, radius, found);
+    for (int j : found) { add(i, j); add(j, i); }
+}
+
+template class NeighbourList<2>;
+template class NeighbourList<3>;
+
+} // namespace dpm

@@ -1,0 +1,2 @@
+# models: the particle-model seam and its selection, the DT loop, one folder per model.
+target_sources(dpmEngine PRIVATE particleModel.cpp simulation.cpp hardSphere/hardSphereModel.cpp)

@@ -1,0 +1,152 @@
+// Measuring the bed (height, void fraction, u_mf) and the statistics of its pressure drop.
+#include "bedMonitor.H"
+
+#include "dpm/core/error.hpp"
+#include "dpm/core/geometry.hpp"
+#include "dpm/io/timeSeries.hpp"
+
+namespace Foam
+{
+
+template<int D>
+bedMonitor<D>::bedMonitor(particlePhase<D>& phase, voidFractionExchange<D>& voidFraction,
+                          const inletVelocity& inlet, double restartTime)
+:
+    phase_(phase), voidFraction_(voidFraction), inlet_(inlet)
+{
+    file_ = dpm::openTimeSeries
+    (
+        phase.mesh().time().globalPath()/"postProcessing"/"bedPressureDrop.dat",
+        {"time", "pressureDrop", "runningMean", "runningStd", "superficialVelocity", "ergunFixedBed"}, restartTime
+    );
+}
+
+
+template<int D>
+void bedMonitor<D>::measure(const char* when)
+{
+    const auto& p = phase_.sim().particles();
+    const auto& grid = phase_.grid();
+    const int up = D - 1;
+    double mh = 0, m = 0, measure = 0, volume = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        mh += p.mass[i]*(p.r[up][i] - grid.lo[up]);
+        m += p.mass[i];
+        measure += D == 2 ? dpm::diskAreaOfRadius(p.radius[i]) : dpm::sphereVolumeOfRadius(p.radius[i]);
+        volume += dpm::sphereVolumeOfRadius(p.radius[i]);
+    }
+    bedHeight_ = m > 0 ? 2.0*mh/m : 0.0;
+    const double base = phase_.bottomArea()*bedHeight_;      // 2-D: width x virtual depth x height
+    double across = 1;
+    for (int d = 0; d < up; ++d) across *= grid.hi[d] - grid.lo[d];
+    const double fraction = measure/(across*bedHeight_);     // area (2-D) or volume (3-D) fraction
+    bedVoidFraction_ = D == 3 ? 1.0 - fraction
+        : phase_.coupling().virtualDepthVoidFraction ? 1.0 - volume/base : dpm::voidFraction3DFrom2D(1.0 - fraction);
+    try { uMfBed_ = dpm::minimumFluidizationVelocity(phase_.system(), bedVoidFraction_); }
+    catch (const dpm::Error&) { uMfBed_ = 0; }
+    // the cells' void fractions, and the velocity where their Ergun pressure drop carries
+    // the bed (bisection: the pressure drop grows with u)
+    voidFraction_.compute();
+    bedCellVoidFraction_ = voidFraction_.eps();
+    uMfLayered_ = dpm::layeredMinimumFluidizationVelocity
+    (
+        bedCellVoidFraction_, grid.n[up], grid.h[up], phase_.system(), phase_.buoyantWeightPerArea(),
+        couplingTolerances::layeredUmfBracket*phase_.uTerminal()
+    );
+    Info<< "Bed (" << when << "): height " << bedHeight_ << " m, void fraction " << bedVoidFraction_
+        << ", u_mf at it " << uMfBed_ << " m/s (Ergun); u_mf of its cell layers "
+        << uMfLayered_ << " m/s (layered Ergun)" << endl;
+}
+
+
+template<int D>
+void bedMonitor<D>::sample(const volScalarField& p)
+{
+    const label in = phase_.coupling().inletPatch(), out = phase_.coupling().outletPatch;
+    dp_ = 0;
+    if (in >= 0 && out >= 0)
+    {
+        auto patchMean = [&](label patch)
+        {
+            const scalarField& A = phase_.mesh().magSf().boundaryField()[patch];
+            return gSum(A*p.boundaryField()[patch])/gSum(A);
+        };
+        dp_ = patchMean(in) - patchMean(out);
+    }
+    if (!reached(phase_.now(), phase_.coupling().statisticsStartTime + phase_.deltaT(), phase_.deltaT())) return;
+    dpSum_ += dp_;
+    dpSum2_ += dp_*dp_;
+    ++nDp_;
+}
+
+
+template<int D>
+double bedMonitor<D>::ergunPressureDrop() const
+{
+    if (bedCellVoidFraction_.empty()) return 0;
+    return dpm::layeredErgunPressureDrop(bedCellVoidFraction_, phase_.grid().n[D - 1], phase_.grid().h[D - 1],
+                                         phase_.system(), inlet_.superficial(phase_.now()));
+}
+
+
+template<int D>
+void bedMonitor<D>::writeRow(double time)
+{
+    dpm::writeTimeSeriesRow(file_, {time, dp_, mean(), deviation(), inlet_.superficial(time), ergunPressureDrop()});
+}
+
+
+template<int D>
+void bedMonitor<D>::save(dpm::StateSink& w) const
+{
+    w.put("coupling.pressureDropSum", dpSum_);
+    w.put("coupling.pressureDropSquareSum", dpSum2_);
+    w.putInts("coupling.pressureDropSamples", {nDp_});
+    w.put("coupling.pressureDrop", dp_);
+    w.put("coupling.bedHeight", bedHeight_);
+    w.put("coupling.bedVoidFraction", bedVoidFraction_);
+    w.put("coupling.uMfAtBedVoidFraction", uMfBed_);
+    w.put("coupling.uMfLayeredErgun", uMfLayered_);
+    w.put("coupling.bedCellVoidFraction", bedCellVoidFraction_);
+}
+
+
+template<int D>
+void bedMonitor<D>::restore(const dpm::StateSource& r)
+{
+    dpSum_ = r.scalar("coupling.pressureDropSum");
+    dpSum2_ = r.scalar("coupling.pressureDropSquareSum");
+    const std::vector<std::int64_t> n = r.ints("coupling.pressureDropSamples");
+    if (n.size() != 1) throw dpm::Error("state file " + r.path() + ": coupling.pressureDropSamples is not a single value");
+    nDp_ = n[0];
+    dp_ = r.scalar("coupling.pressureDrop");
+    bedHeight_ = r.scalar("coupling.bedHeight");
+    bedVoidFraction_ = r.scalar("coupling.bedVoidFraction");
+    uMfBed_ = r.scalar("coupling.uMfAtBedVoidFraction");
+    uMfLayered_ = r.scalar("coupling.uMfLayeredErgun");
+    bedCellVoidFraction_ = r.get("coupling.bedCellVoidFraction");
+}
+
+
+template<int D>
+void bedMonitor<D>::addTo(dpm::Summary& s) const
+{
+    // the bed as measured at statisticsStartTime (or the start when that is 0)
+    s.add("bedVoidFraction", bedVoidFraction_);
+    s.add("uMfAtBedVoidFraction", uMfBed_);
+    s.add("bedHeight", bedHeight_);
+    s.add("uMfLayeredErgun", uMfLayered_);
+    s.add("pressureDropMean", mean());
+    s.add("pressureDropStd", deviation());
+    s.add("pressureDropLast", dp_);
+    const double W = phase_.buoyantWeightPerArea();
+    s.add("buoyantWeightPerArea", W);
+    s.add("pressureDropToWeightRatio", W > 0 ? mean()/W : 0.0);
+}
+
+
+template class bedMonitor<2>;
+template class bedMonitor<3>;
+
+} // End namespace Foam

@@ -1,0 +1,106 @@
+// postProcessing/summary.json of a coupled run (each part adds its keys) and the void-fraction profile.
+#include "dpmCouplingOf.H"
+#include "OFstream.H"
+
+namespace Foam
+{
+
+template<int D>
+void dpmCouplingOf<D>::writeSummary() const
+{
+    const auto& sim = phase_.sim();
+    const auto& st = sim.stats();
+    const double wall = clock_.elapsedTime();
+    const double simulated = sim.time() - start_.startTime;
+    dpm::Summary s;
+    s.add("nParticles", static_cast<long long>(sim.particles().size()));
+    s.add("particleModel", sim.model().type());
+    s.add("simulatedTime", simulated);
+    s.add("wallTime", wall);
+    s.add("wallSecondsPerSimulatedSecond", simulated > 0 ? wall/simulated : 0.0);
+    s.add("collisions", static_cast<long long>(st.collisions()));
+    s.add("particleParticleCollisions", static_cast<long long>(st.particleCollisions));
+    s.add("particleWallCollisions", static_cast<long long>(st.wallCollisions));
+    s.add("collisionsPerWallSecond", wall > 0 ? st.collisions()/wall : 0.0);
+    // where the wall time goes: coupling kernels, the particle step's parts, the rest (gas)
+    const double particleStep = st.predictSeconds + st.listSeconds + st.eventSeconds;
+    s.add("couplingWallTime", phase_.couplingSeconds());
+    s.add("eventRepredictionWallTime", st.predictSeconds);
+    s.add("neighbourListWallTime", st.listSeconds);
+    s.add("collisionWallTime", st.eventSeconds);
+    s.add("gasSolveAndOtherWallTime", wall - phase_.couplingSeconds() - particleStep);
+    s.add("gasDensity", gas_.density);
+    s.add("gasViscosity", gas_.viscosity);
+    s.add("particleDiameter", phase_.system().particleDiameter);
+    s.add("particleDensity", phase_.system().particleDensity);
+    s.add("uMf", phase_.uMf());
+    s.add("terminalVelocity", phase_.uTerminal());
+    s.add("superficialVelocity", inlet_.superficial(phase_.now()));
+    if (last_) inlet_.addTo(s, last_->U, voidFraction_.eps());
+    const label in = coupling_.inletPatch(), out = coupling_.outletPatch;
+    if (out >= 0 && last_)
+    {
+        // what leaves through the outlet, and the absolute pressures at both ends (with
+        // densityModel idealGas the volume flow grows as the pressure falls)
+        s.add("superficialOutflow_" + mesh_.boundary()[out].name(), gSum(last_->alphaPhi.boundaryField()[out]));
+        auto patchMean = [&](label patch)
+        {
+            const scalarField& A = mesh_.magSf().boundaryField()[patch];
+            return gSum(A*last_->p.boundaryField()[patch])/gSum(A) + gas_.operatingPressure;
+        };
+        if (in >= 0) s.add("inletPressureAbsolute", patchMean(in));
+        s.add("outletPressureAbsolute", patchMean(out));
+    }
+    s.add("densityModel", std::string(gas_.idealGas ? "idealGas" : "constant"));
+    bed_.addTo(s);
+    momentum_->addTo(s);
+    forces_.addTo(s);
+    const auto& part = sim.particles();
+    const char* axis[] = {"X", "Y", "Z"};
+    for (int d = 0; d < D; ++d)
+    {
+        double mv = 0, m = 0;
+        for (std::size_t i = 0; i < part.size(); ++i) { mv += part.mass[i]*part.v[d][i]; m += part.mass[i]; }
+        s.add(std::string("meanParticleVelocity") + axis[d], m > 0 ? mv/m : 0.0);
+    }
+    const std::vector<double>& eps = voidFraction_.eps();
+    double epsSum = 0;
+    for (double e : eps) epsSum += e;
+    s.add("meanVoidFraction", eps.empty() ? 1.0 : epsSum/eps.size());
+    s.add("dissipatedEnergy", st.dissipation.total());
+    s.add("externalWork", sim.externalWork());
+    // the grid, for post-processing scripts (bin/plotBed)
+    const auto& grid = phase_.grid();
+    for (int d = 0; d < D; ++d)
+    {
+        s.add(std::string("gridCells") + axis[d], static_cast<long long>(grid.n[d]));
+        s.add(std::string("domainMin") + axis[d], grid.lo[d]);
+        s.add(std::string("domainMax") + axis[d], grid.hi[d]);
+    }
+    diagnostics_->addTo(s);
+    s.write(mesh_.time().globalPath()/"postProcessing"/"summary.json");
+    writeVoidFractionProfile();
+}
+
+
+template<int D>
+void dpmCouplingOf<D>::writeVoidFractionProfile() const
+{
+    OFstream os(mesh_.time().globalPath()/"postProcessing"/"voidFractionProfile.dat");
+    os << "# height voidFraction (layer mean over the cells)" << nl;
+    const auto& grid = phase_.grid();
+    const std::vector<double>& eps = voidFraction_.eps();
+    const int nz = grid.n[D - 1], perLayer = grid.nCells()/nz;
+    for (int k = 0; k < nz; ++k)
+    {
+        double sum = 0;
+        for (int c = k*perLayer; c < (k + 1)*perLayer; ++c) sum += eps[c];
+        os << grid.centre(D - 1, k) << ' ' << sum/perLayer << nl;
+    }
+}
+
+
+template void dpmCouplingOf<2>::writeSummary() const;
+template void dpmCouplingOf<3>::writeSummary() const;
+
+} // End namespace Foam

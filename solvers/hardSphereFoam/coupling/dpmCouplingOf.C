@@ -1,0 +1,172 @@
+// The coupling's construction and its time step: gas forces on the particles, their step, series, progress.
+#include "dpmCouplingOf.H"
+#include "couplingError.H"
+#include "dpmDictionary.H"
+#include "fvc.H"
+#include "OSspecific.H"
+#include "Switch.H"
+
+#include "dpm/core/error.hpp"
+
+namespace Foam
+{
+
+namespace
+{
+
+bool diagnosticsSwitch(const dictionary& props, const word& name)
+{
+    return props.subOrEmptyDict("diagnostics").getOrDefault<Switch>(name, false);
+}
+
+double restartTimeOf(const Time& t)
+{
+    return isFile(t.timePath()/"uniform"/"dpmState.h5") ? t.value() : -1;
+}
+
+} // End anonymous namespace
+
+
+template<int D>
+dpmCouplingOf<D>::dpmCouplingOf
+(
+    const fvMesh& mesh, const IOdictionary& props, const vector& g, const gasProperties& gas, bool faceMomentum
+)
+:
+    mesh_(mesh),
+    gas_(gas),
+    coupling_(couplingSettings::read(props.subDict("coupling"), mesh)),
+    restartTime_(restartTimeOf(mesh.time())),
+    phase_(mesh, props, g, gas_, coupling_),
+    voidFraction_(phase_),
+    momentum_(momentumExchange<D>::New(phase_, voidFraction_, faceMomentum, restartTime_)),
+    inlet_(mesh, coupling_, phase_.uMf()),
+    bed_(phase_, voidFraction_, inlet_, restartTime_),
+    forces_(phase_, restartTime_),
+    fields_(phase_, diagnosticsSwitch(props, "particleFields"), diagnosticsSwitch(props, "timeAverages")),
+    progressInterval_(dpmDictionary::readProgressInterval(props))
+{
+    const dpm::DiagnosticsSettings ds = dpmDictionary::readDiagnostics(props, {"particleFields", "timeAverages"});
+    rowInterval_ = ds.sampleInterval;
+    try
+    {
+        diagnostics_ = std::make_unique<dpm::Diagnostics<D>>
+        (
+            ds, phase_.sim(), &phase_.grid(), mesh_.time().globalPath()/"postProcessing", restartTime_
+        );
+    }
+    catch (const dpm::Error& e)
+    {
+        couplingFatal(std::string(e.what()) + " (diagnostics in constant/dpmProperties)");
+    }
+    start_ = dpm::RunStart{phase_.sim().energies(), 0.0, phase_.sim().time()};
+    bed_.measure("initial");
+    Info<< "Particles: " << label(phase_.sim().particles().size()) << " (particleModel "
+        << phase_.sim().model().type() << "), gas density " << gas_.density << " kg/m3"
+        << ", u_mf (Ergun force balance) = " << phase_.uMf() << " m/s, terminal velocity "
+        << phase_.uTerminal() << " m/s"
+        << ", inlet superficial velocity " << inlet_.superficial(phase_.now()) << " m/s" << nl
+        << "Buoyant weight per area: " << phase_.buoyantWeightPerArea() << " Pa" << endl;
+    if (restarted()) restoreState();
+}
+
+
+template<int D>
+void dpmCouplingOf<D>::evolve(const gasFields& f)
+{
+    const auto t0 = std::chrono::steady_clock::now();
+    last_ = &f;
+    rowDue_ = reached(phase_.now(), nextRow_, phase_.deltaT());
+    // the cell pressure gradient: the cell form's particle force, and a column of the rows
+    tmp<volVectorField> gradP;
+    if (momentum_->needsCellPressureGradient() || rowDue_) gradP = fvc::grad(f.p);
+    if (rowDue_) forces_.setCellPressureForce(voidFraction_.eps(), gradP());
+    phase_.addCouplingTime(t0);
+    momentum_->particleForces(f, gradP.valid() ? &gradP() : nullptr);
+    stepParticles();
+    checkParticleSpeed();
+    bed_.sample(f.p);
+    if (forces_.update(rowDue_, bed_.pressureDrop()) && coupling_.statisticsStartTime > 0)
+    {
+        bed_.measure("at statisticsStartTime");     // the settled bed
+    }
+    diagnostics_->sample(&voidFraction_.eps());
+    if (forces_.statisticsStarted() && rowDue_) fields_.accumulate(voidFraction_.eps(), f.U, f.p);
+    if (mesh_.time().writeTime())
+    {
+        fields_.update(voidFraction_.eps());
+        try { diagnostics_->writeParticles(); }
+        catch (const dpm::Error& e) { couplingFatal(e.what()); }
+    }
+}
+
+
+template<int D>
+void dpmCouplingOf<D>::stepParticles()
+{
+    auto& sim = phase_.sim();
+    const auto before = sim.stats().collisions();
+    try
+    {
+        if (coupling_.frozenParticles) sim.hold(); else sim.step();
+    }
+    catch (const dpm::Error& e)
+    {
+        couplingFatal(e.what());
+    }
+    Info<< "Particles: " << label(sim.stats().collisions() - before) << " collisions this step, "
+        << label(sim.stats().collisions()) << " in all" << endl;
+}
+
+
+template<int D>
+void dpmCouplingOf<D>::checkParticleSpeed() const
+{
+    const auto& part = phase_.sim().particles();
+    double vmax = 0;
+    for (std::size_t i = 0; i < part.size(); ++i)
+        for (int d = 0; d < D; ++d) vmax = std::max(vmax, std::abs(part.v[d][i]));
+    const auto& h = phase_.grid().h;
+    const double hMin = *std::min_element(h.begin(), h.end());
+    if (vmax*phase_.deltaT() > hMin)
+    {
+        WarningInFunction
+            << "particles move up to " << vmax*phase_.deltaT() << " m in one step, more than a cell ("
+            << hMin << " m): reduce deltaT" << endl;
+    }
+}
+
+
+template<int D>
+void dpmCouplingOf<D>::write()
+{
+    writeProgress();
+    if (rowDue_)
+    {
+        const double t = phase_.now();
+        nextRow_ = t + rowInterval_;
+        bed_.writeRow(t);
+        momentum_->writeRow(t);
+    }
+    if (mesh_.time().writeTime()) saveState();
+}
+
+
+template<int D>
+void dpmCouplingOf<D>::writeProgress()
+{
+    const double wall = clock_.elapsedTime();
+    const double t = phase_.now(), end = mesh_.time().endTime().value();
+    if (wall - lastProgress_ < progressInterval_ && !reached(t, end, phase_.deltaT())) return;
+    lastProgress_ = wall;
+    const double done = t - start_.startTime;
+    Info<< "Progress: t = " << t << " s, wall " << wall << " s, left ~ "
+        << (done > 0 ? wall/done*(end - t) : 0.0) << " s, collisions/s "
+        << (wall > 0 ? phase_.sim().stats().collisions()/wall : 0.0) << endl;
+}
+
+
+template class dpmCouplingOf<2>;
+template class dpmCouplingOf<3>;
+
+} // End namespace Foam

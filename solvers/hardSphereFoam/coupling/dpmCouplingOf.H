@@ -1,0 +1,78 @@
+// The coupling for dimension D: owns the particle phase and one object per exchanged or monitored quantity.
+#ifndef dpmCouplingOf_H
+#define dpmCouplingOf_H
+
+#include "dpmCoupling.H"
+#include "IOdictionary.H"
+#include "clockTime.H"
+#include "bedMonitor.H"
+#include "couplingSettings.H"
+#include "forceBalance.H"
+#include "inletVelocity.H"
+#include "momentumExchange.H"
+#include "particleFields.H"
+#include "particlePhase.H"
+#include "voidFractionExchange.H"
+
+#include "dpm/diagnostics/diagnostics.hpp"
+#include "dpm/run/particleRun.hpp"
+
+namespace Foam
+{
+
+template<int D>
+class dpmCouplingOf final : public dpmCoupling
+{
+public:
+    dpmCouplingOf(const fvMesh& mesh, const IOdictionary& props, const vector& g, const gasProperties& gas,
+                  bool faceMomentum);
+
+    const gasProperties& gas() const override { return gas_; }
+    void voidFraction(volScalarField& alpha) override { voidFraction_.write(alpha); }
+    void dragCoefficients(gasFields& f) override { momentum_->coefficients(f); }
+    void setInletVelocity(const volScalarField& alpha, volVectorField& U) const override { inlet_.set(alpha, U); }
+    void evolve(const gasFields& f) override;
+    void write() override;
+    void writeSummary() const override;
+    bool restarted() const override { return restartTime_ >= 0; }
+
+private:
+    //- <time>/uniform/dpmState.h5 of the current time.
+    fileName stateFile() const { return mesh_.time().timePath()/"uniform"/"dpmState.h5"; }
+    //- restartState.C: the simulation, the diagnostics and what the coupling accumulates,
+    //  by name, so that a restart from this write time continues bit-identically.
+    void saveState() const;
+    void restoreState();
+    //- The particle step of DT (or a frozen bed's hold); dpmLib errors are fatal.
+    void stepParticles();
+    //- A warning when particles move more than a cell in one step.
+    void checkParticleSpeed() const;
+    void writeProgress();
+    void writeVoidFractionProfile() const;
+
+    const fvMesh& mesh_;
+    const gasProperties gas_;
+    const couplingSettings coupling_;
+    const double restartTime_;              //- the time the run continues from (-1: a new run)
+    particlePhase<D> phase_;
+    voidFractionExchange<D> voidFraction_;
+    std::unique_ptr<momentumExchange<D>> momentum_;
+    inletVelocity inlet_;
+    bedMonitor<D> bed_;
+    forceBalance<D> forces_;
+    particleFields<D> fields_;
+    std::unique_ptr<dpm::Diagnostics<D>> diagnostics_;
+    dpm::RunStart start_;
+    clockTime clock_;
+    const double progressInterval_;
+    double lastProgress_ = 0;
+    //- Rows of the .dat series every diagnostics sampleInterval (0: every step); the
+    //  force balance is the mean since the last row. The statistics use every step.
+    double rowInterval_ = 0, nextRow_ = -1;
+    bool rowDue_ = true;
+    const gasFields* last_ = nullptr;       //- the fields of the last evolve (summary)
+};
+
+} // End namespace Foam
+
+#endif

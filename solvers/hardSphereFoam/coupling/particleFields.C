@@ -1,0 +1,143 @@
+// Writing the particles' cell fields and accumulating the time averages of gas and particle fields.
+#include "particleFields.H"
+
+#include "dpm/diagnostics/flowStructure.hpp"
+
+namespace Foam
+{
+
+template<int D>
+std::vector<typename particleFields<D>::quantity> particleFields<D>::averaged()
+{
+    return {{"alpha", false, dimless}, {"p", false, dimPressure}, {"solidsFraction", false, dimless},
+            {"Theta", false, sqr(dimVelocity)}, {"U", true, dimVelocity}, {"Us", true, dimVelocity}};
+}
+
+
+template<int D>
+std::vector<std::string> particleFields<D>::averageNames()
+{
+    std::vector<std::string> names;
+    for (const quantity& q : averaged())
+    {
+        if (!q.isVector) names.push_back(q.name);
+        else for (int d = 0; d < D; ++d) names.push_back(std::string(q.name) + "xyz"[d]);
+    }
+    return names;
+}
+
+
+template<int D>
+particleFields<D>::particleFields(particlePhase<D>& phase, bool particleFields, bool timeAverages)
+:
+    phase_(phase)
+{
+    const fvMesh& mesh = phase.mesh();
+    auto io = [&](const word& name)
+    {
+        return IOobject(name, mesh.time().timeName(), mesh, IOobject::NO_READ, IOobject::AUTO_WRITE);
+    };
+    if (timeAverages)
+    {
+        averages_ = std::make_unique<dpm::CellAverages>();
+        for (const quantity& q : averaged())
+        {
+            const word name = word(q.name) + "Mean";
+            if (q.isVector)
+                meanVectors_.push_back(std::make_unique<volVectorField>(io(name), mesh, dimensionedVector(q.dims, Zero)));
+            else
+                meanScalars_.push_back(std::make_unique<volScalarField>(io(name), mesh, dimensionedScalar(q.dims, Zero)));
+        }
+    }
+    if (!particleFields) return;
+    theta_ = std::make_unique<volScalarField>(io("Theta"), mesh, dimensionedScalar(sqr(dimVelocity), Zero));
+    solidsFraction_ = std::make_unique<volScalarField>(io("solidsFraction"), mesh, dimensionedScalar(dimless, Zero));
+    Us_ = std::make_unique<volVectorField>(io("Us"), mesh, dimensionedVector(dimVelocity, Zero));
+}
+
+
+template<int D>
+void particleFields<D>::accumulate(const std::vector<double>& eps, const volVectorField& U, const volScalarField& p)
+{
+    if (!averages_) return;
+    const int nc = phase_.grid().nCells();
+    const dpm::CellMotion<D> cm = dpm::cellMotion(phase_.grid(), phase_.sim().particles());
+    std::vector<double> a(nc);
+    for (const quantity& q : averaged())
+    {
+        const std::string name = q.name;
+        if (name == "alpha") averages_->add(name, eps);
+        else if (name == "solidsFraction") { for (int c = 0; c < nc; ++c) a[c] = 1.0 - eps[c]; averages_->add(name, a); }
+        else if (name == "Theta") averages_->add(name, cm.theta);
+        else if (name == "p") { for (int c = 0; c < nc; ++c) a[c] = p[c]; averages_->add(name, a); }
+        else if (name == "U")
+            for (int d = 0; d < D; ++d) { for (int c = 0; c < nc; ++c) a[c] = U[c][d]; averages_->add(name + "xyz"[d], a); }
+        else if (name == "Us")
+            for (int d = 0; d < D; ++d) averages_->add(name + "xyz"[d], cm.meanVelocity[d]);
+    }
+    averages_->endSample();
+}
+
+
+template<int D>
+void particleFields<D>::update(const std::vector<double>& eps)
+{
+    if (theta_)
+    {
+        const dpm::CellMotion<D> cm = dpm::cellMotion(phase_.grid(), phase_.sim().particles());
+        scalarField& th = theta_->primitiveFieldRef();
+        scalarField& fs = solidsFraction_->primitiveFieldRef();
+        vectorField& us = Us_->primitiveFieldRef();
+        forAll(th, c)
+        {
+            th[c] = cm.theta[c];
+            fs[c] = 1.0 - eps[c];
+            us[c] = Zero;
+            for (int d = 0; d < D; ++d) us[c][d] = cm.meanVelocity[d][c];
+        }
+        theta_->correctBoundaryConditions();
+        solidsFraction_->correctBoundaryConditions();
+        Us_->correctBoundaryConditions();
+    }
+    if (!averages_ || averages_->samples() == 0) return;
+    std::size_t ks = 0, kv = 0;
+    for (const quantity& q : averaged())
+    {
+        if (!q.isVector)
+        {
+            const std::vector<double> m = averages_->mean(q.name);
+            scalarField& f = meanScalars_[ks]->primitiveFieldRef();
+            forAll(f, c) f[c] = m[c];
+            meanScalars_[ks++]->correctBoundaryConditions();
+            continue;
+        }
+        vectorField& f = meanVectors_[kv]->primitiveFieldRef();
+        f = Zero;
+        for (int d = 0; d < D; ++d)
+        {
+            const std::vector<double> m = averages_->mean(std::string(q.name) + "xyz"[d]);
+            forAll(f, c) f[c][d] = m[c];
+        }
+        meanVectors_[kv++]->correctBoundaryConditions();
+    }
+}
+
+
+template<int D>
+void particleFields<D>::save(dpm::StateSink& w) const
+{
+    if (averages_) averages_->save(w);
+}
+
+
+template<int D>
+void particleFields<D>::restore(const dpm::StateSource& r)
+{
+    if (averages_) averages_->restore(r, averageNames());
+}
+
+
+template class particleFields<2>;
+template class particleFields<3>;
+
+} // End namespace Foam

@@ -1,0 +1,65 @@
+// The restart state file <time>/uniform/dpmState.h5: every part saves and restores its entries by name.
+#include "dpmCouplingOf.H"
+#include "couplingError.H"
+#include "OSspecific.H"
+
+#include "dpm/core/error.hpp"
+#include "dpm/io/stateFile.hpp"
+
+namespace Foam
+{
+
+template<int D>
+void dpmCouplingOf<D>::saveState() const
+{
+    const fileName file = stateFile();
+    mkDir(file.path());
+    try
+    {
+        dpm::StateWriter w(file);
+        phase_.sim().save(w);
+        diagnostics_->save(w);
+        momentum_->save(w);
+        bed_.save(w);
+        forces_.save(w);
+        w.put("coupling.nextRow", nextRow_);
+        fields_.save(w);
+        w.commit();
+    }
+    catch (const dpm::Error& e)
+    {
+        couplingFatal(e.what());
+    }
+}
+
+
+template<int D>
+void dpmCouplingOf<D>::restoreState()
+{
+    try
+    {
+        const dpm::StateReader r(stateFile());
+        phase_.sim().restore(r);
+        diagnostics_->restore(r);
+        momentum_->restore(r);
+        bed_.restore(r);
+        forces_.restore(r);
+        nextRow_ = r.scalar("coupling.nextRow");
+        fields_.restore(r);
+        start_ = dpm::RunStart{phase_.sim().energies(), 0.0, phase_.sim().time()};
+    }
+    catch (const dpm::Error& e)
+    {
+        couplingFatal(std::string(e.what()) + " (restart from " + stateFile() + ")");
+    }
+    Info<< "Restarted the particles from " << stateFile() << ": "
+        << label(phase_.sim().particles().size()) << " particles at t = " << phase_.sim().time() << " s" << endl;
+}
+
+
+template void dpmCouplingOf<2>::saveState() const;
+template void dpmCouplingOf<3>::saveState() const;
+template void dpmCouplingOf<2>::restoreState();
+template void dpmCouplingOf<3>::restoreState();
+
+} // End namespace Foam

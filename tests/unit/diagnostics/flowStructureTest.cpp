@@ -1,0 +1,123 @@
+// Flow-structure measures on hand-set velocity fields: granular temperature, E_conv,
+// E_gran, Froude numbers, solids fraction fluctuation; probes and tracers.
+#include "dpm/diagnostics/flowStructure.hpp"
+#include "dpm/core/error.hpp"
+#include "dpm/diagnostics/probes.hpp"
+#include "dpm/diagnostics/tracers.hpp"
+
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+using namespace dpm;
+
+namespace {
+
+// Two cells side by side (0.02 x 0.01 m, 2 x 1 cells): cell 0 holds two particles moving
+// at (1 +- 0.3, 0), cell 1 two at (0, -2 +- 0.4) and (0.5, -2). Equal masses m.
+ParticleStore<2> handSetParticles()
+{
+    ParticleStore<2> p;
+    const double R = 0.5e-3, rho = 1000;
+    p.add({0.002, 0.005}, {1.3, 0.0}, R, rho, 0);
+    p.add({0.006, 0.003}, {0.7, 0.0}, R, rho, 0);
+    p.add({0.012, 0.004}, {0.0, -2.4}, R, rho, 0);
+    p.add({0.018, 0.006}, {0.5, -1.6}, R, rho, 0);
+    return p;
+}
+
+} // namespace
+
+// theta_c = <|v - v_c|^2>/2: cell 0: (0.3^2 + 0.3^2)/2/2 = 0.045; cell 1: mean (0.25, -2),
+// deviations (-0.25, -0.4), (0.25, 0.4): (2 (0.0625 + 0.16))/2/2 = 0.11125 (eqs. 2.52-2.54).
+TEST(FlowStructure, GranularTemperatureOfAHandSetField)
+{
+    const FluidGrid<2> grid({0, 0}, {0.02, 0.01}, {2, 1});
+    const ParticleStore<2> p = handSetParticles();
+    const CellMotion<2> c = cellMotion(grid, p);
+    ASSERT_EQ(c.count[0], 2);
+    ASSERT_EQ(c.count[1], 2);
+    EXPECT_NEAR(c.meanVelocity[0][0], 1.0, 1e-14);
+    EXPECT_NEAR(c.meanVelocity[0][1], 0.25, 1e-14);
+    EXPECT_NEAR(c.meanVelocity[1][1], -2.0, 1e-14);
+    EXPECT_NEAR(c.theta[0], 0.045, 1e-14);
+    EXPECT_NEAR(c.theta[1], 0.11125, 1e-14);
+    const double m = p.mass[0];
+    const FlowStructure f = flowStructure(c, p, 1, 0.0, 9.81);
+    EXPECT_NEAR(f.theta, 0.5*(0.045 + 0.11125), 1e-14);                 // equal cell masses
+    EXPECT_NEAR(f.convective, 0.5*2*m*1.0 + 0.5*2*m*(0.0625 + 4.0), 1e-14*m);   // eq. 3.4
+    EXPECT_NEAR(f.granular, 2*m*0.045 + 2*m*0.11125, 1e-14*m);           // eq. 3.5, D/2 = 1
+    EXPECT_NEAR(f.convective + f.granular, p.kineticEnergy(), 1e-12*p.kineticEnergy());  // eq. 3.2
+    EXPECT_NEAR(f.massCentre, 0.0045, 1e-15);                            // eq. 3.8
+    EXPECT_NEAR(f.froude, f.theta/(9.81*0.0045), 1e-12);                 // eq. 3.7
+}
+
+// A bed at rest: no fluctuation, Froude numbers zero.
+TEST(FlowStructure, FroudeOfABedAtRestIsZero)
+{
+    const FluidGrid<2> grid({0, 0}, {0.02, 0.01}, {2, 1});
+    ParticleStore<2> p = handSetParticles();
+    for (auto& v : p.v) std::fill(v.begin(), v.end(), 0.0);
+    const FlowStructure f = flowStructure(cellMotion(grid, p), p, 1, 0.0, 9.81);
+    EXPECT_EQ(f.theta, 0.0);
+    EXPECT_EQ(f.froude, 0.0);
+    EXPECT_EQ(f.granular, 0.0);
+    EXPECT_EQ(dissipationFroude(0.0, 0.0, 0.0, 0.0), 0.0);
+    EXPECT_DOUBLE_EQ(dissipationFroude(1.0, 0.5, 0.5, 4.0), 0.5);       // eq. 3.6
+}
+
+// Eq. 2.55 for cells at f_s = 0.2, 0.4, 0.6: mean 0.4, fluctuation (0.04 + 0 + 0.04)/3.
+TEST(FlowStructure, SolidsFractionFluctuation)
+{
+    EXPECT_NEAR(solidsFractionFluctuation({0.8, 0.6, 0.4}), 0.08/3, 1e-15);
+    EXPECT_EQ(solidsFractionFluctuation({0.5, 0.5}), 0.0);
+}
+
+// Probes read the cell under each point; the histogram is a probability density over
+// [0, 1] and the mean/std are those of the samples (here 0.45 twice, 0.85 twice: mean
+// 0.65, std 0.2). A point outside the mesh is refused.
+TEST(Probes, SeriesHistogramAndBadPoint)
+{
+    const FluidGrid<2> grid({0, 0}, {0.02, 0.01}, {2, 1});
+    const std::string dir = ::testing::TempDir();
+    VoidFractionProbes<2> probes(grid, {{0.015, 0.005, 0}}, 10, dir, -1);
+    for (double e : {0.45, 0.85, 0.45, 0.85}) probes.sample(0.1, {0.3, e});
+    Summary s;
+    probes.finish(s);
+    const std::string json = s.json();
+    auto value = [&](const std::string& key)
+    {
+        const auto at = json.find("\"" + key + "\": ");
+        return at == std::string::npos ? -1.0 : std::stod(json.substr(at + key.size() + 4));
+    };
+    EXPECT_NEAR(value("probe0MeanVoidFraction"), 0.65, 1e-12) << json;
+    EXPECT_NEAR(value("probe0StdVoidFraction"), 0.2, 1e-12) << json;
+    std::ifstream h(dir + "/voidFractionHistograms.dat");
+    std::string line;
+    std::getline(h, line);
+    double centre = 0, density = 0, total = 0;
+    while (h >> centre >> density) total += density*0.1;
+    EXPECT_NEAR(total, 1.0, 1e-12);
+    EXPECT_THROW(VoidFractionProbes<2>(grid, {{0.03, 0.005, 0}}, 10, dir, -1), Error);
+}
+
+// Tracers: acceleration from successive velocities; a perfectly linear relation between
+// vertical acceleration and void fraction has Pearson r = 1. An unknown id is refused.
+TEST(Tracers, PearsonOfALinearRelationIsOne)
+{
+    const FluidGrid<2> grid({0, 0}, {0.02, 0.01}, {2, 1});
+    ParticleStore<2> p = handSetParticles();
+    Tracers<2> tracers(grid, p, {2}, ::testing::TempDir(), -1);
+    // particle 2 sits in cell 1; its vertical velocity gains 0.1 (0.2, 0.3) m/s per 0.01 s
+    // while cell 1's void fraction is 0.5 (0.6, 0.7): acceleration 10, 20, 30 m/s^2
+    const double eps[] = {0.4, 0.5, 0.6, 0.7};
+    double v = 0;
+    for (int k = 0; k < 4; ++k)
+    {
+        v += 0.1*k;
+        p.v[1][2] = v;
+        tracers.sample(0.01*k, p, {0.3, eps[k]});
+    }
+    EXPECT_NEAR(tracers.pearson(), 1.0, 1e-12);
+    EXPECT_THROW(Tracers<2>(grid, p, {99}, ::testing::TempDir(), -1), Error);
+}

@@ -1,0 +1,531 @@
+// Drag closures: invariants of every registered law, hand-computed values, selection by name, bad input.
+#include "dpm/drag/beetstra.hpp"
+#include "dpm/drag/diFelice.hpp"
+#include "dpm/drag/dragCommon.hpp"
+#include "dpm/drag/dragLaw.hpp"
+#include "dpm/drag/ergunWenYu.hpp"
+#include "dpm/drag/happel.hpp"
+#include "dpm/drag/kochHill.hpp"
+#include "dpm/drag/modifiedHappel.hpp"
+#include "dpm/drag/wenYu.hpp"
+#include "dpm/core/error.hpp"
+#include "dpm/closures/fluidization.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+using namespace dpm;
+
+namespace {
+
+// Table 3.1 particles in air (mu_g = 1.8e-5 Pa s, section 2.3.2.2; rho_g from eq. 2.43).
+const double dp = 0.949e-3;
+const double muG = 1.8e-5;
+const double rho1 = idealGasDensity(1e5);     // 1.18226503919127 kg/m^3
+const double rho21 = idealGasDensity(21e5);   // 24.8275658230166 kg/m^3
+
+DragState state(double eps, double slip, double rho = rho1)
+{
+    DragState s;
+    s.voidFraction = eps;
+    s.slip = slip;
+    s.diameter = dp;
+    s.gasDensity = rho;
+    s.gasViscosity = muG;
+    return s;
+}
+
+//- What each law is expected to do; every registered law must be listed here, so a
+//  new law cannot join the invariant suite without saying what it should satisfy.
+struct Expected
+{
+    std::vector<double> voidageJumps;   // void fractions where beta jumps
+    bool schillerNaumannCd;             // uses eq. 2.37: jump at Re_p = 1000 (where that Cd is used)
+    bool schillerNaumannLimit;          // eps -> 1 gives the isolated Schiller-Naumann sphere
+    bool denserIsDraggier;              // beta/(1-eps) falls with eps (within one branch)
+};
+
+const std::map<std::string, Expected>& expectations()
+{
+    static const std::map<std::string, Expected> e{
+        {"ErgunWenYu",     {{0.8}, true, true, true}},     // Ergun/Wen-Yu switch, eqs. 2.35-2.36
+        {"WenYu",          {{}, true, true, true}},
+        {"DiFelice",       {{}, true, true, true}},
+        {"Happel",         {{}, true, true, true}},
+        {"ModifiedHappel", {{}, true, true, false}},   // eq. 4.7: eps^2 f rises for eps 0.36-0.55
+        {"KochHill",       {{0.6}, false, false, true}},   // F0 branches at phi = 0.4; own dilute fit
+        {"Beetstra",       {{}, false, false, true}},      // own dilute fit (Stokes as Re -> 0)
+    };
+    return e;
+}
+
+//- Locations where f jumps: every grid interval whose ends differ by more than `screen`
+//  is bisected down to adjacent doubles, following the half with the larger change; a
+//  change of more than 1e-9 that survives that is a discontinuity (a continuous f
+//  changes by rounding only across one ulp).
+std::vector<double> discontinuities(const std::function<double(double)>& f,
+                                    const std::vector<double>& grid, double screen)
+{
+    std::vector<double> found;
+    for (std::size_t k = 0; k + 1 < grid.size(); ++k)
+    {
+        double a = grid[k], b = grid[k + 1], fa = f(a), fb = f(b);
+        if (!(std::fabs(fb - fa) > screen)) continue;
+        for (int it = 0; it < 200; ++it)
+        {
+            const double m = 0.5*(a + b);
+            if (m <= a || m >= b) break;
+            const double fm = f(m);
+            if (std::fabs(fm - fa) >= std::fabs(fb - fm)) { b = m; fb = fm; }
+            else { a = m; fa = fm; }
+        }
+        if (std::fabs(fb - fa) > 1e-9) found.push_back(0.5*(a + b));
+    }
+    return found;
+}
+
+bool near(double x, const std::vector<double>& xs, double tol)
+{
+    for (double y : xs) if (std::fabs(x - y) <= tol*std::fabs(y)) return true;
+    return false;
+}
+
+} // namespace
+
+// ---------------------------------------------------------------- selection by name
+
+TEST(DragRegistry, ListsEveryLawOnceAndBuildsItByName)
+{
+    const std::vector<std::string> names = dragLawNames();
+    const std::vector<std::string> expected{"ErgunWenYu", "WenYu", "DiFelice", "Happel",
+                                            "ModifiedHappel", "KochHill", "Beetstra"};
+    EXPECT_EQ(names, expected);
+    for (const auto& entry : dragLawTable())
+    {
+        auto law = makeDragLaw(entry.name);
+        ASSERT_TRUE(law);
+        EXPECT_EQ(law->name(), entry.name);
+        EXPECT_GT(std::string(entry.summary).size(), 10u);
+        EXPECT_EQ(expectations().count(entry.name), 1u) << entry.name << " has no expectations";
+    }
+}
+
+TEST(DragRegistry, UnknownNameListsTheValidOnes)
+{
+    try
+    {
+        makeDragLaw("Gidaspow");
+        FAIL() << "no error for an unknown drag law";
+    }
+    catch (const Error& e)
+    {
+        const std::string msg = e.what();
+        EXPECT_NE(msg.find("Gidaspow"), std::string::npos) << msg;
+        for (const auto& name : dragLawNames()) EXPECT_NE(msg.find(name), std::string::npos) << msg;
+    }
+}
+
+TEST(DragRegistry, UnknownCoefficientListsTheValidOnes)
+{
+    try
+    {
+        makeDragLaw("WenYu", {{"exponent", 3.0}});
+        FAIL() << "no error for an unknown coefficient";
+    }
+    catch (const Error& e)
+    {
+        const std::string msg = e.what();
+        EXPECT_NE(msg.find("exponent"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("n"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("alpha"), std::string::npos) << msg;
+    }
+    EXPECT_THROW(makeDragLaw("Happel", {{"n", 1.0}}), Error);
+    EXPECT_THROW(makeDragLaw("Beetstra", {{"n", 1.0}}), Error);
+}
+
+TEST(DragRegistry, CoefficientsAreReadAndChecked)
+{
+    // Keywords reach the settings.
+    auto wy = makeDragLaw("WenYu", {{"n", 0.0}});
+    EXPECT_EQ(dynamic_cast<const WenYuDrag&>(*wy).settings().n, 0.0);
+    auto wyAlpha = makeDragLaw("WenYu", {{"alpha", 4.7}});   // eq. 4.2: n = alpha - 2
+    EXPECT_NEAR(dynamic_cast<const WenYuDrag&>(*wyAlpha).settings().n, 2.7, 1e-15);
+    auto ewy = makeDragLaw("ErgunWenYu", {{"switchVoidage", 0.75}, {"n", 2.7}});
+    EXPECT_EQ(dynamic_cast<const ErgunWenYuDrag&>(*ewy).settings().switchVoidage, 0.75);
+    auto kh = makeDragLaw("KochHill", {{"switchReynolds", 20.0}});
+    EXPECT_EQ(dynamic_cast<const KochHillDrag&>(*kh).settings().switchReynolds, 20.0);
+    // Out of range, non-finite or contradictory.
+    EXPECT_THROW(makeDragLaw("WenYu", {{"n", 2.7}, {"alpha", 4.7}}), Error);
+    EXPECT_THROW(makeDragLaw("WenYu", {{"n", std::nan("")}}), Error);
+    EXPECT_THROW(makeDragLaw("ErgunWenYu", {{"switchVoidage", 1.0}}), Error);
+    EXPECT_THROW(makeDragLaw("ErgunWenYu", {{"switchVoidage", 0.0}}), Error);
+    EXPECT_THROW(makeDragLaw("DiFelice", {{"alphaDip", -0.1}}), Error);
+    EXPECT_THROW(makeDragLaw("KochHill", {{"switchReynolds", -1.0}}), Error);
+    EXPECT_THROW(WenYuDrag(WenYuSettings{INFINITY}), Error);
+}
+
+TEST(DragRegistry, BadStateIsAnErrorNamingLawAndValue)
+{
+    auto law = makeDragLaw("ErgunWenYu");
+    try
+    {
+        law->beta(state(1.2, 0.5));
+        FAIL() << "no error for eps = 1.2";
+    }
+    catch (const Error& e)
+    {
+        const std::string msg = e.what();
+        EXPECT_NE(msg.find("ErgunWenYu"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("1.2"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("(0, 1]"), std::string::npos) << msg;
+    }
+    EXPECT_THROW(law->beta(state(0.0, 0.5)), Error);
+    EXPECT_THROW(law->beta(state(std::nan(""), 0.5)), Error);
+    EXPECT_THROW(law->beta(state(0.5, -0.1)), Error);
+    EXPECT_THROW(law->forceCoefficient(state(0.5, INFINITY)), Error);
+    DragState s = state(0.5, 0.1);
+    s.diameter = 0;
+    EXPECT_THROW(law->beta(s), Error);
+    s = state(0.5, 0.1);
+    s.gasViscosity = -1e-5;
+    EXPECT_THROW(law->beta(s), Error);
+    s = state(0.5, 0.1);
+    s.gasDensity = 0;
+    EXPECT_THROW(law->beta(s), Error);
+}
+
+// ---------------------------------------------------------------- shared pieces
+
+// Eq. 2.37 by hand: Re = 10: Cd = 2.4 (1 + 0.15*10^0.687) = 2.4*1.7296108 = 4.151066
+// Re = 2000: 0.44. Cd Re -> 24 at Re = 0 (Stokes).
+TEST(DragCommon, SchillerNaumannAndReynolds)
+{
+    EXPECT_NEAR(schillerNaumannCd(10.0), 2.4*(1.0 + 0.15*std::pow(10.0, 0.687)), 1e-15);
+    EXPECT_NEAR(schillerNaumannCd(10.0), 4.151066, 1e-6);
+    EXPECT_EQ(schillerNaumannCd(2000.0), 0.44);
+    EXPECT_EQ(schillerNaumannCdRe(0.0), 24.0);
+    // The thesis's 0.4 % jump at Re = 1000: 24/1000 (1 + 0.15*1000^0.687) = 0.438288
+    EXPECT_NEAR(schillerNaumannCd(std::nextafter(1000.0, 0.0)), 0.438288, 1e-6);
+    EXPECT_EQ(schillerNaumannCd(1000.0), 0.44);
+    // Eq. 2.38: Re_p = eps rho |u-v| d/mu = 0.65*1.18226503919127*0.5*0.949e-3/1.8e-5 = 20.2577830...
+    EXPECT_NEAR(particleReynolds(state(0.65, 0.5)), 20.257783039587, 1e-11);
+    // Isolated Stokes sphere: F/v = 3 pi mu d.
+    EXPECT_NEAR(isolatedSphereForceCoefficient(0.0, dp, rho1, muG), 3*M_PI*muG*dp, 1e-20);
+}
+
+// ---------------------------------------------------------------- invariants of every law
+
+class DragInvariants : public ::testing::TestWithParam<std::string>
+{
+protected:
+    void SetUp() override
+    {
+        law = makeDragLaw(GetParam());
+        ASSERT_EQ(expectations().count(GetParam()), 1u) << GetParam() << " has no expectations";
+        expected = expectations().at(GetParam());
+    }
+    std::unique_ptr<DragLaw> law;
+    Expected expected;
+};
+
+// beta >= 0 and finite over dense to dilute, zero to fast slip, 1 to 50 bar.
+TEST_P(DragInvariants, NonNegativeAndFinite)
+{
+    for (double rho : {rho1, 50*rho1})
+        for (double slip : {0.0, 1e-6, 1e-3, 0.1, 0.5, 1.0, 3.0, 10.0, 30.0, 100.0})
+            for (double eps = 0.3; eps <= 1.0 + 1e-12; eps += 0.005)
+            {
+                const double e = std::min(eps, 1.0);
+                const double b = law->beta(state(e, slip, rho));
+                ASSERT_TRUE(std::isfinite(b) && b >= 0.0) << "eps " << e << " slip " << slip << " beta " << b;
+                ASSERT_TRUE(std::isfinite(law->forceCoefficient(state(e, slip, rho))));
+            }
+    // No particles, no momentum exchange; a single particle still has a drag coefficient.
+    EXPECT_EQ(law->beta(state(1.0, 0.7)), 0.0);
+    EXPECT_GT(law->forceCoefficient(state(1.0, 0.7)), 0.0);
+}
+
+// Zero slip is the Re -> 0 limit (no 0/0 in Cd = 24/Re).
+TEST_P(DragInvariants, ZeroSlipIsTheCreepingFlowLimit)
+{
+    for (double eps : {0.4, 0.7, 0.85, 0.99})
+    {
+        const double b0 = law->beta(state(eps, 0.0));
+        const double b1 = law->beta(state(eps, 1e-12));
+        EXPECT_GT(b0, 0.0);
+        EXPECT_NEAR(b1/b0, 1.0, 1e-6) << "eps " << eps;
+    }
+}
+
+// Continuous in eps except at the jumps the law is known to have (e.g. the Ergun/Wen-Yu
+// switch at 0.8); each known jump is really there.
+TEST_P(DragInvariants, ContinuousInVoidFractionExceptKnownJumps)
+{
+    std::vector<double> grid;
+    for (int k = 0; k < 6400; ++k) grid.push_back(0.36 + 1e-4*k);   // 0.36 ... 0.9999
+    // (Not up to 1: Happel's phi^(1/3) and the sqrt(phi) of Koch-Hill and Beetstra are
+    // continuous but not Lipschitz at eps = 1; SingleParticleLimit covers that end.)
+    for (double rho : {rho1, 50*rho1})
+        for (double slip : {0.0, 0.1, 1.0, 10.0})
+        {
+            auto lnq = [&](double eps) { return std::log(law->forceCoefficient(state(eps, slip, rho))); };
+            const auto jumps = discontinuities(lnq, grid, 0.0);
+            for (double x : jumps)
+                EXPECT_TRUE(near(x, expected.voidageJumps, 1e-12))
+                    << GetParam() << " jumps at eps = " << x << " (slip " << slip << ", rho " << rho << ")";
+            for (double x : expected.voidageJumps)
+                EXPECT_TRUE(near(x, jumps, 1e-12)) << GetParam() << ": no jump at eps = " << x;
+        }
+}
+
+// Continuous in the slip velocity except Schiller-Naumann's jump at Re_p = 1000.
+TEST_P(DragInvariants, ContinuousInSlipExceptSchillerNaumannJump)
+{
+    std::vector<double> grid;
+    for (int k = 0; k <= 14000; ++k) grid.push_back(1e-4*std::exp(1e-3*k));   // 1e-4 ... 120 m/s
+    for (double eps : {0.5, 0.9})
+    {
+        auto lnq = [&](double slip) { return std::log(law->forceCoefficient(state(eps, slip))); };
+        const auto jumps = discontinuities(lnq, grid, 0.0);
+        std::vector<double> known;
+        const bool usesSN = expected.schillerNaumannCd && !(GetParam() == "ErgunWenYu" && eps < 0.8);
+        if (usesSN) known.push_back(1000.0*muG/(eps*rho1*dp));   // slip at Re_p = 1000
+        for (double x : jumps)
+            EXPECT_TRUE(near(x, known, 1e-9)) << GetParam() << " jumps at slip " << x << " (eps " << eps << ")";
+        for (double x : known)
+            EXPECT_TRUE(near(x, jumps, 1e-9)) << GetParam() << ": no jump at Re_p = 1000 (eps " << eps << ")";
+    }
+}
+
+// eps -> 1: Vp beta/(1-eps) -> the isolated-sphere drag coefficient 3 pi mu d (Cd Re/24),
+// Re = rho |u-v| d/mu: exactly at eps = 1 for the Schiller-Naumann laws, and at Re -> 0
+// (Stokes, 3 pi mu d) for all. Koch-Hill and Beetstra carry their own isolated-sphere
+// fits: at finite Re they are compared only loosely (within 25 %, Re <= 100).
+TEST_P(DragInvariants, SingleParticleLimit)
+{
+    EXPECT_NEAR(law->forceCoefficient(state(1.0, 0.0))/(3*M_PI*muG*dp), 1.0, 1e-14);
+    for (double slip : {0.01, 0.1, 0.5, 1.0, 1.6})   // Re = 0.62 ... 100 at 1 bar
+    {
+        const double sn = isolatedSphereForceCoefficient(slip, dp, rho1, muG);
+        const double at1 = law->forceCoefficient(state(1.0, slip));
+        if (expected.schillerNaumannLimit) { EXPECT_NEAR(at1/sn, 1.0, 1e-14) << "slip " << slip; }
+        else { EXPECT_NEAR(at1/sn, 1.0, 0.25) << "slip " << slip; }
+        // The approach to eps = 1 is continuous (Happel's f = 1 + 1.5 phi^(1/3) + ... is the
+        // slowest: bound the deviation by 2 phi^(1/3)).
+        for (double phi : {1e-3, 1e-6, 1e-9, 1e-12})
+            EXPECT_LT(std::fabs(law->forceCoefficient(state(1.0 - phi, slip))/at1 - 1.0), 2.0*std::cbrt(phi))
+                << "phi " << phi << " slip " << slip;
+    }
+}
+
+// Denser is draggier at fixed slip: the drag per particle grows toward packing. Not so for
+// eq. 4.7 as printed: its f(eps) is so flat that eps^2 f(eps), and with it the drag per
+// particle, rises from eps = 0.36 to about 0.55 (4.31 -> 4.5) before falling; the test
+// pins that instead.
+TEST_P(DragInvariants, MoreDragWhenDenser)
+{
+    if (!expected.denserIsDraggier)
+    {
+        auto e2f = [](double eps) { return eps*eps*ModifiedHappelDrag::voidageFunction(eps); };
+        EXPECT_LT(e2f(0.36), e2f(0.5));
+        EXPECT_GT(e2f(0.5), e2f(0.7));
+        return;
+    }
+    for (double slip : {0.0, 0.3, 3.0})
+    {
+        double last = INFINITY;
+        for (double eps = 0.36; eps < 0.79; eps += 0.01)   // within one Ergun/Wen-Yu branch
+        {
+            const double q = law->forceCoefficient(state(eps, slip));
+            EXPECT_LT(q, last) << "eps " << eps << " slip " << slip;
+            last = q;
+        }
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllLaws, DragInvariants, ::testing::ValuesIn(dragLawNames()),
+                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
+
+// ---------------------------------------------------------------- the thesis's switch at 0.8
+
+// Eq. 2.35 for eps < 0.8, eq. 2.36 for eps >= 0.8 (the thesis: "eps >= 0.80").
+TEST(ErgunWenYu, SwitchesAtPointEight)
+{
+    auto law = makeDragLaw("ErgunWenYu");
+    const double below = std::nextafter(0.8, 0.0);
+    for (double slip : {0.0, 0.2, 1.0})
+    {
+        DragState lo = state(below, slip), at = state(0.8, slip);
+        EXPECT_DOUBLE_EQ(law->beta(lo), (1 - below)*ergunBetaOverSolidsFraction(lo));
+        EXPECT_DOUBLE_EQ(law->beta(at), 0.2*voidageFunctionBetaOverSolidsFraction(at, std::pow(0.8, -2.65)));
+    }
+    // The jump is real: 1 m/s slip, 1 bar: Ergun 585.93, Wen-Yu 415.95 kg/(m^3 s) (hand
+    // values: 150*0.04/0.8*mu/d^2 + 1.75*0.2*rho/d; 0.75 Cd(49.865) 0.8*0.2/d rho 0.8^-2.65).
+    EXPECT_NEAR(law->beta(state(below, 1.0)), 585.930, 1e-3);
+    EXPECT_NEAR(law->beta(state(0.8, 1.0)), 415.952, 1e-3);
+    // Its dilute branch is wenYu with n = 2.65.
+    auto wy = makeDragLaw("WenYu", {{"n", 2.65}});
+    for (double eps : {0.8, 0.9, 0.999})
+        EXPECT_DOUBLE_EQ(law->beta(state(eps, 0.7)), wy->beta(state(eps, 0.7)));
+}
+
+// ---------------------------------------------------------------- each law by hand
+
+// Point A: eps 0.65, slip 0.5 m/s, 1 bar: Re_p = 20.2577830396, Cd = 2.58863971971.
+// Point B: eps 0.9, slip 1.2 m/s, 1 bar: Re_p = 67.3181713316, Cd = 1.32056043753.
+// Point C: eps 0.45, slip 0.3 m/s, 21 bar: Re_p = 176.710199745, Cd = 0.848520275997.
+// All for d = 0.949 mm, mu = 1.8e-5 Pa s. The expected betas were evaluated from the
+// formulas written out below (independently of the library, in double precision).
+
+TEST(DragValues, ErgunWenYu)
+{
+    auto law = makeDragLaw("ErgunWenYu");
+    // A (Ergun): 150*0.35^2/0.65*mu/d^2 + 1.75*0.35*rho/d*0.5 = 946.533836868502
+    EXPECT_NEAR(law->beta(state(0.65, 0.5)), 946.533836868502, 1e-12*946.5);
+    // B (Wen-Yu): 0.75*1.32056043753*0.9*0.1/d*rho*1.2*0.9^-2.65 = 176.177030601791
+    EXPECT_NEAR(law->beta(state(0.9, 1.2)), 176.177030601791, 1e-12*176.2);
+}
+
+TEST(DragValues, WenYu)
+{
+    auto law = makeDragLaw("WenYu");   // n = 2.7
+    // A: 0.75*2.58863971971*0.65*0.35/d*rho*0.5*0.65^-2.7 = 880.37327659249
+    EXPECT_NEAR(law->beta(state(0.65, 0.5)), 880.37327659249, 1e-12*880.4);
+    // B: 0.75*1.32056043753*0.9*0.1/d*rho*1.2*0.9^-2.7 = 177.107584680727
+    EXPECT_NEAR(law->beta(state(0.9, 1.2)), 177.107584680727, 1e-12*177.1);
+    // C (21 bar): 0.75*0.848520275997*0.45*0.55/d*rho21*0.3*0.45^-2.7 = 10676.1357735739
+    EXPECT_NEAR(law->beta(state(0.45, 0.3, rho21)), 10676.1357735739, 1e-12*10676.1);
+}
+
+TEST(DragValues, DiFelice)
+{
+    auto law = makeDragLaw("DiFelice");
+    // A: alpha = 4.7 - 0.65 exp(-(1.5 - log10 20.2578)^2/2) = 4.06204418891616,
+    //    beta = 0.75 Cd 0.65*0.35/d rho 0.5 * 0.65^(2 - alpha) = 668.827066263637
+    EXPECT_NEAR(dynamic_cast<const DiFeliceDrag&>(*law).alpha(20.257783039587), 4.06204418891616, 1e-13);
+    EXPECT_NEAR(law->beta(state(0.65, 0.5)), 668.827066263637, 1e-12*668.8);
+    // B: alpha = 4.08406776064144, beta = 165.979192253618
+    EXPECT_NEAR(law->beta(state(0.9, 1.2)), 165.979192253618, 1e-12*166.0);
+    // At Re = 10^1.5 the dip is full: alpha = 4.05.
+    EXPECT_NEAR(dynamic_cast<const DiFeliceDrag&>(*law).alpha(std::pow(10.0, 1.5)), 4.05, 1e-14);
+}
+
+TEST(DragValues, Happel)
+{
+    auto law = makeDragLaw("Happel");
+    // A: gamma = 0.35^(1/3); f = (3 + 2 g^5)/(3 - 4.5 g + 4.5 g^5 - 3*0.35^2) = 13.7519965074673,
+    //    beta = 0.75 Cd 0.65*0.35/d rho 0.5 * 0.65^2 f = 1598.54689342203
+    EXPECT_NEAR(HappelDrag::voidageFunction(0.65), 13.7519965074673, 1e-12*13.75);
+    EXPECT_NEAR(law->beta(state(0.65, 0.5)), 1598.54689342203, 1e-12*1598.5);
+    // C (21 bar): f = 55.8052010430261, beta = 13969.7160949561
+    EXPECT_NEAR(law->beta(state(0.45, 0.3, rho21)), 13969.7160949561, 1e-12*13969.7);
+    EXPECT_EQ(HappelDrag::voidageFunction(1.0), 1.0);
+}
+
+TEST(DragValues, ModifiedHappel)
+{
+    auto law = makeDragLaw("ModifiedHappel");
+    // A: f = (3 + 25*0.35^1.5)/(3 - 4.5*0.35^0.5 + 4.5*0.35^1.5 - 3*0.35^2) = 9.0644643360244,
+    //    beta = 0.75 Cd 0.65*0.35/d rho 0.5 * 0.65^2 f = 1053.66310244615
+    EXPECT_NEAR(ModifiedHappelDrag::voidageFunction(0.65), 9.0644643360244, 1e-12*9.06);
+    EXPECT_NEAR(law->beta(state(0.65, 0.5)), 1053.66310244615, 1e-12*1053.7);
+    // C (21 bar): f = 22.3410029215169, beta = 5592.62330852543
+    EXPECT_NEAR(law->beta(state(0.45, 0.3, rho21)), 5592.62330852543, 1e-12*5592.6);
+    EXPECT_EQ(ModifiedHappelDrag::voidageFunction(1.0), 1.0);
+    // Less sensitive to voidage than Wen-Yu (section 4.3.2): less drag when dense, more when dilute.
+    auto wy = makeDragLaw("WenYu");
+    EXPECT_LT(law->beta(state(0.45, 0.3)), wy->beta(state(0.45, 0.3)));
+    EXPECT_GT(law->beta(state(0.9, 0.3)), wy->beta(state(0.9, 0.3)));
+}
+
+TEST(DragValues, KochHill)
+{
+    auto law = makeDragLaw("KochHill");
+    // A: phi = 0.35, Re = Re_p/2 = 10.1288915198;
+    //    F0 = (1 + 3 sqrt(0.175) + 135/64*0.35 ln 0.35 + 16.14*0.35)/(1 + 0.681*0.35 - 8.48*0.35^2
+    //         + 8.16*0.35^3) = 12.9756030094985, F1 = 0.110 + 5.1e-4 e^(4.06) = 0.139566898650269,
+    //    F3 = 0.0673 + 0.212*0.35 + 0.0232/0.65^5 = 0.341449904792172; Re > F3/F1 = 2.4465:
+    //    F = F0 + F3 Re = 16.4341120545822, beta = 18 mu 0.65^2 0.35 F/d^2 = 874.28612637907
+    EXPECT_NEAR(dynamic_cast<const KochHillDrag&>(*law).normalisedForce(0.35, 10.1288915197935),
+                16.4341120545822, 1e-12*16.4);
+    EXPECT_NEAR(law->beta(state(0.65, 0.5)), 874.28612637907, 1e-12*874.3);
+    // C (21 bar): phi = 0.55 (dense branch F0 = 10*0.55/0.45^3 = 60.3566529492456),
+    //    Re = 88.3550998726602, F = F0 + F3 Re = 187.690569871041, beta = 7520.43142199649
+    EXPECT_NEAR(law->beta(state(0.45, 0.3, rho21)), 7520.43142199649, 1e-12*7520.4);
+    // Below the crossover the quadratic branch: phi = 0.35, Re = 1: F = F0 + F1.
+    EXPECT_NEAR(dynamic_cast<const KochHillDrag&>(*law).normalisedForce(0.35, 1.0),
+                12.9756030094985 + 0.139566898650269, 1e-12*13.1);
+}
+
+// Table 4.1's literal switch at Re = 20 (switchReynolds 20) makes F jump tenfold; the
+// default switches where the branches meet and is continuous there.
+TEST(DragValues, KochHillSwitchAtTwenty)
+{
+    KochHillDrag table41(KochHillSettings{20.0}), crossover;
+    const double phi = 0.1, below = std::nextafter(20.0, 0.0);
+    // phi = 0.1: F0 = 2.82322922780193, F1 = 0.111626865970819, F3 = 0.127789403715558
+    //   Re just below 20: F0 + 400 F1 = 47.4740; just above: F0 + 20 F3 = 5.3790.
+    EXPECT_NEAR(table41.normalisedForce(phi, below), 47.47397, 1e-4);
+    EXPECT_NEAR(table41.normalisedForce(phi, 20.000001), 5.37902, 1e-4);
+    // Crossover at Re* = F3/F1 = 1.14479075090189: both branches give F0 + F3 Re*.
+    const double reStar = 0.127789403715558/0.111626865970819;
+    EXPECT_NEAR(crossover.normalisedForce(phi, reStar*(1 - 1e-12)),
+                crossover.normalisedForce(phi, reStar*(1 + 1e-12)), 1e-10);
+    EXPECT_EQ(crossover.normalisedForce(phi, 20.000001), table41.normalisedForce(phi, 20.000001));
+}
+
+TEST(DragValues, Beetstra)
+{
+    auto law = makeDragLaw("Beetstra");
+    // A: phi = 0.35, Re = 20.2577830396:
+    //    F = 10*0.35/0.65^2 + 0.65^2 (1 + 1.5 sqrt 0.35)
+    //      + 0.413 Re/(24*0.65^2) (1/0.65 + 3*0.35*0.65 + 8.4 Re^-0.343)/(1 + 10^1.05 Re^-1.2)
+    //      = 12.3819837368264,  beta = 18 mu 0.65*0.35 F/d^2 = 1013.40773687957
+    EXPECT_NEAR(BeetstraDrag::normalisedForce(0.35, 20.257783039587), 12.3819837368264, 1e-12*12.4);
+    EXPECT_NEAR(law->beta(state(0.65, 0.5)), 1013.40773687957, 1e-12*1013.4);
+    // B: F = 6.78313302930285, beta = 219.626848220767
+    EXPECT_NEAR(law->beta(state(0.9, 1.2)), 219.626848220767, 1e-12*219.6);
+    // Stokes limit of the array: F(phi, 0) = 10 phi/(1-phi)^2 + (1-phi)^2 (1 + 1.5 sqrt phi).
+    EXPECT_NEAR(BeetstraDrag::normalisedForce(0.35, 0.0), 3.5/0.4225 + 0.4225*(1 + 1.5*std::sqrt(0.35)), 1e-13);
+}
+
+// ---------------------------------------------------------------- Wen-Yu exponent
+
+// n = 0 (section 6.3: "no effect of neighbour particles on the drag"): the total gas force
+// on a particle of a uniform suspension, drag/eps (the rest of it being the mean pressure
+// gradient), equals the isolated Schiller-Naumann sphere at the same slip:
+//     Vp beta/(1-eps) |u-v| / eps = Cd(Re_p) pi/8 d^2 rho |u-v|^2.
+TEST(WenYu, ZeroExponentIsNoGroupEffect)
+{
+    auto law = makeDragLaw("WenYu", {{"n", 0.0}});
+    for (double eps : {0.4, 0.6, 0.8, 0.95, 1.0})
+        for (double slip : {0.05, 0.5, 2.0})
+        {
+            const DragState s = state(eps, slip);
+            const double dragOverEps = law->forceCoefficient(s)*slip/eps;
+            const double isolated = schillerNaumannCd(particleReynolds(s))*M_PI/8*dp*dp*rho1*slip*slip;
+            EXPECT_NEAR(dragOverEps/isolated, 1.0, 1e-13) << "eps " << eps << " slip " << slip;
+        }
+}
+
+// Other exponents scale the n = 0 drag by eps^-n; alpha of eq. 4.2 is n + 2.
+TEST(WenYu, ExponentScalesByVoidagePower)
+{
+    auto n0 = makeDragLaw("WenYu", {{"n", 0.0}});
+    for (double n : {-2.0, 2.7, 6.0})
+    {
+        auto law = makeDragLaw("WenYu", {{"n", n}});
+        auto viaAlpha = makeDragLaw("WenYu", {{"alpha", n + 2.0}});
+        for (double eps : {0.4, 0.7, 0.95})
+        {
+            const DragState s = state(eps, 0.4);
+            EXPECT_NEAR(law->beta(s)/n0->beta(s), std::pow(eps, -n), 1e-13*std::pow(eps, -n));
+            EXPECT_DOUBLE_EQ(viaAlpha->beta(s), law->beta(s));
+        }
+    }
+}

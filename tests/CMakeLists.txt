@@ -22,6 +22,7 @@ set(DPM_UNIT_TESTS_FILES
     io/particleOutputTest
     io/restartTest
 )
+list(APPEND DPM_UNIT_TESTS_ENGINE models/particleModelTest)
 function(dpm_unit_test path library)
     get_filename_component(name ${path} NAME)
     add_executable(${name} unit/${path}.cpp)
@@ -38,6 +39,10 @@ endforeach()
 if(DPM_SANITIZE)
     return()
 endif()
+# The unit tests again in a Debug build with address and undefined-behaviour sanitizers
+# (build-sanitize/, a few minutes); ./Alltest -LE sanitize leaves it out.
+add_test(NAME sanitize.unitTests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sanitize/unitTestsSanitized.sh)
+set_tests_properties(sanitize.unitTests PROPERTIES LABELS sanitize TIMEOUT 1800)
 
 # Case-level tests of the OpenFOAM applications (built by Allwmake into platforms/bin).
 set(CASE ${CMAKE_CURRENT_SOURCE_DIR}/cases/caseTest.sh)

@@ -70,25 +70,33 @@ TEST(Restart, ContinuesBitIdentically)
     EXPECT_GT(a.stats().collisions(), 10000);
 }
 
-// A state file missing an entry, or saved with other forces, is refused by name.
+// A state file missing an entry is refused naming the entry; one saved by another
+// particle model (no sim.model.hardSphere marker) is refused naming the model.
 TEST(Restart, IncompleteOrForeignStateIsRefused)
 {
     const std::string file = scratch("dpmRestartBad.h5");
+    auto refusal = [&](bool withModel)
     {
-        StateWriter w(file);
-        w.put("sim.clock", std::vector<double>{0, 0, 0, 0, 0});
-        w.commit();
-    }
-    Simulation<2> sim = makeSimulation<2>(settlingBox2D(0.9, 0.2, 0.3), InitialFill{});
-    try
-    {
-        sim.restore(StateReader(file));
-        FAIL() << "restore accepted an incomplete state";
-    }
-    catch (const Error& e)
-    {
-        EXPECT_NE(std::string(e.what()).find("has no entry sim.radius"), std::string::npos) << e.what();
-    }
+        {
+            StateWriter w(file);
+            w.put("sim.clock.time", 0.0);
+            if (withModel) w.putInts("sim.model.hardSphere", {1});
+            w.commit();
+        }
+        Simulation<2> sim = makeSimulation<2>(settlingBox2D(0.9, 0.2, 0.3), InitialFill{});
+        try
+        {
+            sim.restore(StateReader(file));
+        }
+        catch (const Error& e)
+        {
+            return std::string(e.what());
+        }
+        return std::string("accepted");
+    };
+    const std::string missing = refusal(true), foreign = refusal(false);
+    EXPECT_NE(missing.find("has no entry sim.radius"), std::string::npos) << missing;
+    EXPECT_NE(foreign.find("was not saved by particleModel hardSphere"), std::string::npos) << foreign;
     std::remove(file.c_str());
     EXPECT_THROW(StateReader(scratch("noSuchDpmState.h5")), Error);
 }

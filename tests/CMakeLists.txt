@@ -171,3 +171,12 @@ set_tests_properties(plotBedScript PROPERTIES LABELS unit)
 # with byte-identical particle state, gas fields and energy-budget rows.
 add_test(NAME hardSphereFoam.restartIdentity COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/restart/restartIdentity.sh)
 set_tests_properties(hardSphereFoam.restartIdentity PROPERTIES LABELS case ENVIRONMENT OMP_NUM_THREADS=1)
+# Documentation: every dictionary keyword the readers accept (solvers/, and the drag laws'
+# coefficient lists in dpmLib/src/) is documented in docs/user/*.md; the self test proves
+# that the check fails when a reader gains an undocumented keyword.
+set(DOCS_CHECK ${CMAKE_CURRENT_SOURCE_DIR}/docs)
+add_test(NAME docs.keywords COMMAND /usr/bin/python3 ${DOCS_CHECK}/checkKeywordDocs.py
+    ${CMAKE_CURRENT_SOURCE_DIR}/../solvers ${CMAKE_CURRENT_SOURCE_DIR}/../dpmLib/src
+    ${CMAKE_CURRENT_SOURCE_DIR}/../docs/user)
+add_test(NAME docs.keywordsSelfTest COMMAND /usr/bin/python3 ${DOCS_CHECK}/testCheckKeywordDocs.py)
+set_tests_properties(docs.keywords docs.keywordsSelfTest PROPERTIES LABELS unit)

@@ -177,6 +177,14 @@ def resolve_list(text, name, before):
     return items
 
 
+def by_place(where):
+    """Locations `file:line` sorted by file, then line number, without repeats."""
+    def key(w):
+        path, _, line = w.rpartition(":")
+        return (path, int(line))
+    return sorted(set(where), key=key)
+
+
 def line_of(text, offset):
     return text.count("\n", 0, offset) + 1
 
@@ -288,9 +296,9 @@ def main(argv):
         print("note: " + note)
     if "--list" in flags:
         for name in sorted(keywords, key=str.lower):
-            print(f"{name}: {', '.join(keywords[name])}")
+            print(f"{name}: {', '.join(by_place(keywords[name]))}")
         for (kind, name), where in sorted(patterns.items()):
-            print(f"<{kind} {name}>: {', '.join(where)}")
+            print(f"<{kind} {name}>: {', '.join(by_place(where))}")
     if nfiles == 0 or not keywords or ndocs == 0:
         print(f"checkKeywordDocs: found {nfiles} source files, {len(keywords)} keywords and {ndocs} "
               f"Markdown files under {', '.join(roots)} and {docs}: nothing to check")
@@ -304,7 +312,7 @@ def main(argv):
                 print(f"warning: {path} documents `{name}`, which no reader in {', '.join(roots)} reads")
     if missing:
         for name, where in missing:
-            print(f"undocumented keyword `{name}`: read at {', '.join(where)}")
+            print(f"undocumented keyword `{name}`: read at {', '.join(by_place(where))}")
         print(f"checkKeywordDocs: {len(missing)} of {len(keywords) + len(patterns)} keywords are not "
               f"documented as a code span in {docs}/*.md")
         return 1

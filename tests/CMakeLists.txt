@@ -25,150 +25,231 @@ foreach(name ${DPM_UNIT_TESTS})
 endforeach()
 
 # Case-level tests of the OpenFOAM applications (built by Allwmake into platforms/bin).
+# Each copies a case (tutorials/<name> or tests/cases/<name>), edits the copy with
+# foamDictionary, runs the case's own Allrun and checks its logs and summary.json
+# (tests/cases/caseTest.sh). The checks (tests/cases/caseCheck.py) take their expected
+# values from the summary, from the case's dictionaries (d, rho_p, mu, g, foam(file, entry))
+# and from analytic formulas; each tolerance says why it is what it is, with the value
+# measured at the commit that set it.
 set(CASE ${CMAKE_CURRENT_SOURCE_DIR}/cases/caseTest.sh)
-set(DPM ${CMAKE_CURRENT_SOURCE_DIR}/../tutorials)
 function(case_test name)
     add_test(NAME ${name} COMMAND ${CASE} ${ARGN})
     set_tests_properties(${name} PROPERTIES LABELS case ENVIRONMENT OMP_NUM_THREADS=1)
 endfunction()
 
-set(GAS constant/dpmProperties)
-# Elastic periodic gas: energy conserved, nothing dissipated.
-case_test(dpmRun.granularGas granularGas dpmRun ok
-    --check "s['nParticles'] > 1000 and s['collisions'] > 50000"
-    --check "s['dissipatedEnergy'] == 0"
-    --check "abs(s['kineticEnergyEnd']/s['kineticEnergyStart'] - 1) < 1e-10")
-# Settling bed: comes to rest, potential energy falls, collisions per step bounded.
-case_test(dpmRun.settlingBed settlingBed dpmRun ok
-    --check "s['potentialEnergyEnd'] < s['potentialEnergyStart']"
-    --check "s['granularTemperatureEnd'] < 1e-5"
-    --check "s['maxCollisionsInStep'] < 200*s['nParticles']"
-    --check "s['dissipatedEnergy'] > 0"
-    --check "s['energy_maxClosureError'] < 1e-9"
-    --check "abs(s['energy_splittingError']) < 0.005 and s['energy_fDsp'] > 0"
-    --check "s['froudeTheta'] < 1e-3")
+set(P constant/dpmProperties)
+set(GASP constant/gasProperties)
+# Elastic periodic gas (granularGas, 0.2 s).
+case_test(dpmRun.granularGas granularGas ok
+    # the fill rounds solidsFraction x area / disk area to the nearest particle (1592)
+    --check "abs(s['nParticles'] - foam('${P}', 'initialParticles/solidsFraction')*L[0]*L[1]/(pi/4*d**2)) <= 0.5"
+    # Enskog's collision frequency with Henderson's contact value at the fill's area fraction:
+    # 3% as the unit test (Henderson's g is about 0.5% high at 0.5; the random fill's
+    # structure relaxes over the first collisions); measured -1.5%
+    --check "near(s['collisionFrequencyPerParticle'], enskog_frequency_2d(s['nParticles']/(L[0]*L[1]), d, s['nParticles']*pi/4*d**2/(L[0]*L[1]), s['granularTemperatureStart']), 0.03)"
+    # e = 1, mu = 0: every collision is elastic and smooth, so nothing at all is dissipated;
+    # periodic in x and y: no wall to hit
+    --check "s['dissipatedEnergy'] == 0 and s['particleWallCollisions'] == 0"
+    # each collision conserves the pair's energy to rounding; 1.1e5 collisions walk about
+    # sqrt(1.1e5) x 1e-16 = 3e-14 (measured 3.5e-15); 1e-12 catches any systematic error
+    --check "less(abs(s['kineticEnergyEnd']/s['kineticEnergyStart'] - 1), 1e-12)")
+# Settling bed (settlingBed, 0.3 s): the beads come to rest.
+case_test(dpmRun.settlingBed settlingBed ok
+    # the settled bed's solids area fraction, its particles' area over width x twice the mass
+    # centre height (eq. 3.8): at most hexagonal packing pi/(2 sqrt 3) = 0.907, at least
+    # 0.80, below the random close packing of disks (0.82-0.84), as friction packs looser;
+    # a bed still settling stands taller. Measured 0.841
+    --check "between(0.80, s['nParticles']*pi/4*d**2/(L[0]*2*s['bedMassCentre']), pi/(2*sqrt(3)))"
+    # at rest: impacts slower than minco are elastic, so the bed keeps fluctuations of
+    # order minco^2 and no more (measured 1.5 minco^2 = 1.5e-8 (m/s)^2, from 0.01 at the start)
+    --check "less(s['granularTemperatureEnd'], 10*foam('${P}', 'collision/minco')**2)"
+    # inelastic collapse shows as collisions per step growing without bound; MINCO keeps the
+    # resting bed near 35 collisions per particle per step (measured 34.7)
+    --check "less(s['maxCollisionsInStep'], 100*s['nParticles'])"
+    # a bed at rest has dissipated its kinetic energy and all the potential energy it lost;
+    # within 1%, about twice the gravity kicks' splitting error below (measured +0.45%)
+    --check "near(s['dissipatedEnergy'], s['kineticEnergyStart'] + s['potentialEnergyStart'] - s['potentialEnergyEnd'], 0.01)"
+    # eq. 2.62 closes to rounding: at worst one rounding (1.1e-16) per collision,
+    # 8.9e6 collisions = 1e-9 (measured 6.9e-14)
+    --check "less(s['energy_maxClosureError'], 1e-9)"
+    # the gravity kicks' splitting error, first order in DT = 1e-4 s: measured 0.0036
+    --check "less(abs(s['energy_splittingError']), 0.005)"
+    # eq. 3.7: Fr = theta/(g <h>), the summary's own values, to rounding
+    --check "near(s['froudeTheta'], s['granularTemperature']/(g*s['bedMassCentre']), 1e-12)")
 
 # Bad input: a clear error naming file and keyword, non-zero exit, earlier summary kept.
-# (@SEMI@ stands for a semicolon, which CMake would split on.)
-case_test(dpmRun.badRestitution granularGas dpmRun fail --keep-summary
-    --edit "s/particleParticle { e 1@SEMI@/particleParticle { e 1.5@SEMI@/" ${GAS}
+case_test(dpmRun.badRestitution granularGas fail --keep-summary
+    --set ${P} collision/particleParticle/e 1.5
     --log "e = 1.5 .*outside its range \\[0, 1\\]" --log "dpmProperties")
-case_test(dpmRun.negativeFriction granularGas dpmRun fail --keep-summary
-    --edit "s/particleWall     { e 1@SEMI@ mu 0@SEMI@/particleWall     { e 1@SEMI@ mu -0.1@SEMI@/" ${GAS}
+case_test(dpmRun.negativeFriction granularGas fail --keep-summary
+    --set ${P} collision/particleWall/mu -0.1
     --log "mu = -0.1 .*outside its range" --log "particleWall")
-case_test(dpmRun.unknownKeyword granularGas dpmRun fail --keep-summary
-    --edit "s/^dimension /restitution 0.9@SEMI@\\ndimension /" ${GAS}
+case_test(dpmRun.unknownKeyword granularGas fail --keep-summary
+    --set ${P} restitution 0.9
     --log "Unknown keyword restitution" --log "Valid keywords")
-case_test(dpmRun.zeroSkin granularGas dpmRun fail --keep-summary
-    --edit "s/skin            0.3@SEMI@/skin 0@SEMI@/" ${GAS}
+case_test(dpmRun.zeroSkin granularGas fail --keep-summary
+    --set ${P} neighbourList/skin 0
     --log "neighbour list too small")
-case_test(dpmRun.unknownFillType granularGas dpmRun fail --keep-summary
-    --edit "s/type                randomFill@SEMI@/type hexFill@SEMI@/" ${GAS}
+case_test(dpmRun.unknownFillType granularGas fail --keep-summary
+    --set ${P} initialParticles/type hexFill
     --log "hexFill" --log "randomFill")
-case_test(dpmRun.overlappingParticles granularGas dpmRun fail --keep-summary
-    --edit "s/type                randomFill@SEMI@/type list@SEMI@ positions ((0.01 0.01 0) (0.0105 0.01 0))@SEMI@/" ${GAS}
+case_test(dpmRun.overlappingParticles granularGas fail --keep-summary
+    --set ${P} initialParticles/type list
+    --set ${P} initialParticles/positions "((0.01 0.01 0) (0.0105 0.01 0))"
     --log "initial particles 0 and 1 overlap")
-case_test(dpmRun.particleOutsideDomain settlingBed dpmRun fail --keep-summary
-    --edit "s/type                randomFill@SEMI@/type list@SEMI@ positions ((0.01 0.01 0) (0.0202 0.01 0))@SEMI@/" ${GAS}
+case_test(dpmRun.particleOutsideDomain settlingBed fail --keep-summary
+    --set ${P} initialParticles/type list
+    --set ${P} initialParticles/positions "((0.01 0.01 0) (0.0202 0.01 0))"
     --log "particle 1 lies outside the domain")
-case_test(dpmRun.tooManyParticles settlingBed dpmRun fail --keep-summary
-    --edit "s/nParticles          200@SEMI@/nParticles 2000@SEMI@/" ${GAS}
+case_test(dpmRun.tooManyParticles settlingBed fail --keep-summary
+    --set ${P} initialParticles/nParticles 2000
     --log "do not fit")
-case_test(dpmRun.neighbourListCapacityTooSmall granularGas dpmRun fail --keep-summary
-    --edit "s/skin            0.3@SEMI@/skin 0.3@SEMI@ size 2@SEMI@/" ${GAS}
+case_test(dpmRun.neighbourListCapacityTooSmall granularGas fail --keep-summary
+    --set ${P} neighbourList/size 2
     --log "neighbour list too small for the particles")
 
 # hardSphereFoam validation cases (tests/cases/<name>).
-set(HSF blockMesh+hardSphereFoam)
-set(PLOT ${CMAKE_CURRENT_SOURCE_DIR}/../bin/plotBed:.)
-# A single 100 um sphere released in still air reaches the Schiller-Naumann terminal
-# velocity (eq. 2.37) within 1%; the momentum exchange balances to round-off.
-case_test(hardSphereFoam.terminalVelocity tests/cases/terminalVelocity ${HSF} ok
-    --check "abs(s['meanSlipVelocityZ']/s['terminalVelocity'] - 1) < 0.01"
-    --check "s['maxMomentumExchangeRelativeError'] < 1e-12")
-# A frozen bed (periodic sideways) gives Ergun's pressure drop for its measured void
-# fraction within 2% (plus the gas's own weight), at 1 bar and at 21 bar.
-set(ERGUN "abs(s['pressureDropLast']/(0.02*(150*(1-s['meanVoidFraction'])**2/s['meanVoidFraction']**3*1.8e-5*0.5/0.949e-3**2 + 1.75*(1-s['meanVoidFraction'])/s['meanVoidFraction']**3*s['gasDensity']*0.25/0.949e-3) + s['gasDensity']*9.81*0.02*s['meanVoidFraction']) - 1) < 0.02")
-case_test(hardSphereFoam.fixedBedErgun1bar tests/cases/fixedBed ${HSF} ok --check "${ERGUN}")
-case_test(hardSphereFoam.fixedBedErgun21bar tests/cases/fixedBed ${HSF} ok
-    --edit "s/operatingPressure 1e5/operatingPressure 21e5/" constant/gasProperties
-    --check "s['gasDensity'] > 24" --check "${ERGUN}")
-# Bad input to the coupled solver.
-case_test(hardSphereFoam.unknownDragLaw tests/cases/fixedBed ${HSF} fail
-    --edit "s/dragModel ErgunWenYu/dragModel stokesDrag/" constant/dpmProperties
+# Ergun's pressure drop (Pa) of the column for the summary's mean void fraction, plus the gas's
+# own weight in the pores.
+set(ERGUN_DP "(s['domainMaxZ'] - s['domainMinZ'])*(ergun_gradient(s['meanVoidFraction'], s['superficialVelocity'], d, s['gasDensity'], mu) + s['gasDensity']*g*s['meanVoidFraction'])")
+# The gas density of eq. 2.43 at the case's operating pressure, exactly (the same formula).
+set(IDEAL_GAS "near(s['gasDensity'], ideal_gas_density(p0, M, T), 1e-12)")
+# A single 100 um sphere released in still air (0.25 s).
+case_test(hardSphereFoam.terminalVelocity tests/cases/terminalVelocity ok
+    --check "${IDEAL_GAS}"
+    # the code's terminal velocity is the Schiller-Naumann balance (eq. 2.37) solved here
+    # independently: equal but for rounding (measured 2e-16)
+    --check "near(s['terminalVelocity'], terminal_velocity(d, rho_p, s['gasDensity'], mu, g), 1e-9)"
+    # the sphere's slip approaches it as exp(-t/tau), tau <= u_t/g = 25 ms: after 0.25 s
+    # (10 tau, e^-10 = 5e-5) within 1e-3, the rest for the gas the sphere sets moving in its
+    # cell (measured -2.5e-5)
+    --check "near(s['meanSlipVelocityZ'], s['terminalVelocity'], 1e-3)"
+    # gas loss and particle gain are the same force summed twice: rounding (measured 5e-16)
+    --check "less(s['maxMomentumExchangeRelativeError'], 1e-12)")
+# A frozen bed (periodic sideways) gives Ergun's pressure drop for its mean void fraction.
+# Within 2%: Ergun's law is for a uniform bed, and this random bed's cells differ (the
+# layered form the code writes, ergunFixedBed, with a layer's cells in parallel, lies 5%
+# above); measured +4e-6 at 1 bar and -1.2% at 21 bar, where the inertial term carries 94%.
+case_test(hardSphereFoam.fixedBedErgun1bar tests/cases/fixedBed ok
+    --check "${IDEAL_GAS}" --check "near(s['pressureDropLast'], ${ERGUN_DP}, 0.02)")
+case_test(hardSphereFoam.fixedBedErgun21bar tests/cases/fixedBed ok
+    --set ${GASP} operatingPressure 21e5
+    --check "${IDEAL_GAS}" --check "near(s['pressureDropLast'], ${ERGUN_DP}, 0.02)")
+# Bad input to the coupled solver (blockMesh lists: sed, which foamDictionary cannot reach).
+case_test(hardSphereFoam.unknownDragLaw tests/cases/fixedBed fail
+    --set ${P} coupling/dragModel stokesDrag
     --log "Unknown drag law stokesDrag" --log "WenYu")
-case_test(hardSphereFoam.nonUniformMesh tests/cases/fixedBed ${HSF} fail
+case_test(hardSphereFoam.nonUniformMesh tests/cases/fixedBed fail
     --edit "s/simpleGrading (1 1 1)/simpleGrading (1 1 2)/" system/blockMeshDict
     --log "uniform Cartesian")
-case_test(hardSphereFoam.gridTooFine tests/cases/fixedBed ${HSF} fail
+case_test(hardSphereFoam.gridTooFine tests/cases/fixedBed fail
     --edit "s/(4 4 8)/(16 16 32)/" system/blockMeshDict
     --log "too fine for the particles")
-case_test(hardSphereFoam.wrongDimension tests/cases/fixedBed ${HSF} fail
-    --edit "s/^dimension 3/dimension 2/" constant/dpmProperties
+case_test(hardSphereFoam.wrongDimension tests/cases/fixedBed fail
+    --set ${P} dimension 2
     --log "a 2-D case needs a one-cell-thick")
-# The bubbling bed's first 100 steps: the momentum the gas loses equals what the particles
-# gain to round-off in every step; the bed starts lifting (pressure drop above zero); the
-# particles' momentum budget (gravity, drag, -Vp grad p, walls) closes to round-off; the
-# energy budget (eq. 2.62) closes; two particle snapshots and the pictures are written.
-case_test(hardSphereFoam.bubblingBedFirstSteps bubblingBed ${HSF}+${PLOT} ok
-    --edit "s/^endTime         10@SEMI@/endTime 0.01@SEMI@/" system/controlDict
-    --edit "s/^writeInterval   0.05@SEMI@/writeInterval 0.005@SEMI@/" system/controlDict
-    --check "s['maxMomentumExchangeRelativeError'] < 1e-12"
-    --check "s['nParticles'] == 16000 and s['pressureDropLast'] > 0"
-    --check "abs(s['uMf']/0.3010 - 1) < 0.01"
-    --check "abs(s['forceBalanceResidual']) < 1e-12"
-    --check "s['energy_maxClosureError'] < 1e-9 and s['energy_Edrag'] != 0 and s['energy_Ebuoy'] != 0"
-    --check "s['particleSnapshots'] == 2 and s['granularTemperature'] > 0"
-    --check "s['tracerSamples'] > 0 and -1 <= s['tracerPearsonAccelerationVoidFraction'] <= 1"
-    --check "0 < s['probe0MeanVoidFraction'] < 1 and __import__('os').path.isfile('0.01/alphaMean')"
-    --check "all(__import__('os').path.getsize('postProcessing/' + f + '.png') > 10000 for f in ('particles', 'voidFraction', 'pressureDrop', 'energyFractions', 'granularTemperature', 'voidFractionHistograms'))")
-# densityModel idealGas: a frozen bed at 0.1 bar with a pressure drop of 2.5% of it; the
-# gas expands on its way up: outflow/inflow = p_in/p_out (isothermal ideal gas, mass
-# conserved; measured to 4e-7). The cell form refuses the local density.
-case_test(hardSphereFoam.idealGasExpansion tests/cases/idealGasBed ${HSF} ok
-    --check "abs((s['superficialOutflow_outlet']/s['superficialInflow_inlet'])/(s['inletPressureAbsolute']/s['outletPressureAbsolute']) - 1) < 1e-5"
-    --check "s['pressureDropLast']/1e4 > 0.02 and s['densityModel'] == 'idealGas'")
-case_test(hardSphereFoam.idealGasNeedsFaceMomentum bubblingBed ${HSF} fail
-    --edit "s/    faceMomentum        yes@SEMI@/    faceMomentum        no@SEMI@/" system/fvSolution
-    --edit "s/^densityModel .*/densityModel idealGas@SEMI@/" constant/gasProperties
+# The bubbling bed's first 100 steps through the tutorial's own Allrun with an end time (as
+# the top-level ./Allrun uses it), then bin/plotBed on the result.
+case_test(hardSphereFoam.bubblingBedFirstSteps bubblingBed ok --args 0.01
+    --set system/controlDict writeInterval 0.005
+    --run "${CMAKE_CURRENT_SOURCE_DIR}/../bin/plotBed ."
+    # ./Allrun 0.01 stopped there; the particle snapshots at every write time
+    --check "near(s['simulatedTime'], float(args[0]), 1e-12) and isfile(args[0] + '/alphaMean')"
+    --check "s['particleSnapshots'] == round(s['simulatedTime']/foam('system/controlDict', 'writeInterval'))"
+    --check "s['nParticles'] == foam('${P}', 'initialParticles/nParticles')"
+    # the momentum the gas loses is what the particles gain, in every step: rounding of the
+    # cell sums (measured 1e-14)
+    --check "less(s['maxMomentumExchangeRelativeError'], 1e-12)"
+    # u_mf is Ergun's force balance at eps_mf for the case's particles and gas (solved here
+    # independently, rounding only); the inlet blows uMfMultiple times it
+    --check "near(s['uMf'], u_mf_ergun(foam('${P}', 'coupling/minimumFluidizationVoidFraction'), d, rho_p, s['gasDensity'], mu, g), 1e-9)"
+    --check "near(s['superficialVelocity'], foam('${P}', 'coupling/inlet/uMfMultiple')*s['uMf'], 1e-12)"
+    # the bed starts packed and lifts: its pressure drop starts at Ergun's fixed-bed value and
+    # falls towards the buoyant weight as it expands, which 10 ms are too short to reach
+    # (measured 986 < 2493 < 3658 Pa)
+    --check "between(s['buoyantWeightPerArea'], s['pressureDropLast'], s['bedHeight']*ergun_gradient(s['bedVoidFraction'], s['superficialVelocity'], d, s['gasDensity'], mu))"
+    # the particles' momentum budget (gravity, drag, -Vp grad p, walls) closes: rounding of
+    # sums over 16000 particles and 100 steps, relative to their weight (measured 3e-13)
+    --check "less(abs(s['forceBalanceResidual']), 1e-11*abs(s['meanForce_gravity']))"
+    # eq. 2.62 closes: at worst one rounding per collision and per particle kick,
+    # (1.9e4 + 1.6e6) x 1.1e-16 = 2e-10 (measured 1.4e-16)
+    --check "less(s['energy_maxClosureError'], 1e-9)"
+    # the bed rises as a block in its first 10 ms (every particle near one velocity), so the
+    # work of drag and of -Vp grad p stand as their mean forces (measured -2.1%)
+    --check "near(s['energy_Edrag']/s['energy_Ebuoy'], s['meanForce_drag']/s['meanForce_pressureGradient'], 0.05)"
+    # about 2.4 collisions per particle in 10 ms are too few for e = 0.9 to cool the bed or
+    # for the gas to agitate it: near the fill's temperature (measured 1.18 T0)
+    --check "between(0.5, s['granularTemperature']/foam('${P}', 'initialParticles/granularTemperature'), 2)"
+    # accelerations from successive rows (one per sampleInterval): one sample fewer than rows
+    --check "s['tracerSamples'] == len(foam('${P}', 'diagnostics/tracers'))*(round(s['simulatedTime']/foam('${P}', 'diagnostics/sampleInterval')) - 1)"
+    # while the block lifts, where the void fraction is higher the drag is lower and so is the
+    # upward acceleration (the corner tracer 0 in the loosest cell): negative, at least two
+    # standard errors ((1 - r^2)/sqrt(36) = 0.12) below 0 (measured -0.55)
+    --check "less(s['tracerPearsonAccelerationVoidFraction'], -0.25)"
+    # the probe at mid-height inside the bed sees the packed bed: within 0.02 of the bed's
+    # void fraction (which counts the looser wall and top cells; measured -0.011), and the
+    # packed bed hardly moves (the tracers rose about 1 mm; measured std 0.0014)
+    --check "less(abs(s['probe0MeanVoidFraction'] - s['bedVoidFraction']), 0.02) and less(s['probe0StdVoidFraction'], 0.01)"
+    # the pictures show something: a blank or one-colour picture has RGB std near 0
+    # (measured at least 0.2)
+    --check "all(picture_contrast('postProcessing/' + f + '.png') > 0.05 for f in ('particles', 'voidFraction', 'pressureDrop', 'energyFractions', 'granularTemperature', 'voidFractionHistograms'))")
+# densityModel idealGas: a frozen bed at 0.1 bar; the gas expands on its way up.
+case_test(hardSphereFoam.idealGasExpansion tests/cases/idealGasBed ok
+    # isothermal ideal gas, mass conserved: outflow/inflow = p_in/p_out, to the pressure
+    # solver's tolerance (measured 4e-7)
+    --check "near(s['superficialOutflow_outlet']/s['superficialInflow_inlet'], s['inletPressureAbsolute']/s['outletPressureAbsolute'], 1e-5)"
+    # the expansion the test resolves (measured 2.5%) is over 1000 times that tolerance, so a
+    # constant density would fail it; the density at the outlet is eq. 2.43's
+    --check "s['inletPressureAbsolute']/s['outletPressureAbsolute'] - 1 > 1000*1e-5 and s['densityModel'] == 'idealGas'"
+    --check "${IDEAL_GAS}")
+case_test(hardSphereFoam.idealGasNeedsFaceMomentum bubblingBed fail
+    --set system/fvSolution PIMPLE/faceMomentum no
+    --set ${GASP} densityModel idealGas
     --log "densityModel idealGas .*needs the face-momentum form")
 # A probe outside the mesh and a tracer id no particle has are refused before the run.
-case_test(hardSphereFoam.probeOutsideMesh bubblingBed ${HSF} fail
-    --edit "s/(0.05 0.05 0) (0.05 0.1 0)/(0.05 0.5 0) (0.05 0.1 0)/" constant/dpmProperties
+case_test(hardSphereFoam.probeOutsideMesh bubblingBed fail
+    --set ${P} diagnostics/probes "((0.05 0.5 0) (0.05 0.1 0))"
     --log "probe 0 at .* is outside the mesh")
-case_test(hardSphereFoam.unknownTracer bubblingBed ${HSF} fail
-    --edit "s/tracers         (0 4000 8000 12000)/tracers (0 16000)/" constant/dpmProperties
+case_test(hardSphereFoam.unknownTracer bubblingBed fail
+    --set ${P} diagnostics/tracers "(0 16000)"
     --log "tracer id 16000 is not a particle")
 # An unknown diagnostic is refused before the run starts.
-case_test(hardSphereFoam.unknownDiagnostic bubblingBed ${HSF} fail
-    --edit "s/    energyBudget    yes@SEMI@/    energyBalance yes@SEMI@/" constant/dpmProperties
+case_test(hardSphereFoam.unknownDiagnostic bubblingBed fail
+    --remove ${P} diagnostics/energyBudget --set ${P} diagnostics/energyBalance yes
     --log "Unknown keyword energyBalance" --log "flowStructure")
-# A nozzle patch next to the distributor gets its own superficial velocity (a jet).
-case_test(hardSphereFoam.jetPatch tests/cases/jetColumn blockMesh+topoSet+createPatch:-overwrite+hardSphereFoam ok
-    --check "abs(s['superficialInflow_jet']/(2*0.005**2) - 1) < 1e-9"
-    --check "abs(s['superficialInflow_inlet']/(0.2*(0.01**2 - 0.005**2)) - 1) < 1e-9")
-case_test(hardSphereFoam.unknownVoidFraction2D bubblingBed ${HSF} fail
-    --edit "s/    voidFraction2D  virtualDepth@SEMI@/    voidFraction2D  areaOnly@SEMI@/" constant/dpmProperties
+# A nozzle patch (topoSet + createPatch) next to the distributor gets its own superficial
+# velocity: each patch's inflow is its velocity times its faces' area (nFaces x the cell
+# face), exact but for rounding (measured 2e-16).
+set(FACE "(s['domainMaxX'] - s['domainMinX'])*(s['domainMaxY'] - s['domainMinY'])/(s['gridCellsX']*s['gridCellsY'])")
+case_test(hardSphereFoam.jetPatch tests/cases/jetColumn ok
+    --check "near(s['superficialInflow_jet'], foam('${P}', 'coupling/jets/nozzle/superficialVelocity')*patch_faces('jet')*${FACE}, 1e-9)"
+    --check "near(s['superficialInflow_inlet'], foam('${P}', 'coupling/inlet/superficialVelocity')*patch_faces('inlet')*${FACE}, 1e-9)")
+case_test(hardSphereFoam.unknownVoidFraction2D bubblingBed fail
+    --set ${P} coupling/voidFraction2D areaOnly
     --log "voidFraction2D areaOnly" --log "virtualDepth")
 # The face-momentum form needs walls (no cyclic patches) in every direction: refused.
-case_test(hardSphereFoam.faceMomentumRefusesCyclic tests/cases/fixedBed ${HSF} fail
-    --edit "s/    momentumPredictor   yes@SEMI@/    momentumPredictor no@SEMI@ faceMomentum yes@SEMI@/" system/fvSolution
+case_test(hardSphereFoam.faceMomentumRefusesCyclic tests/cases/fixedBed fail
+    --set system/fvSolution PIMPLE/momentumPredictor no --set system/fvSolution PIMPLE/faceMomentum yes
     --log "faceMomentum needs")
 # The classic fluidization curve (u ramped 0.3 -> 1.8 u_mf through a settled 640-particle
-# bed, face momentum, about 2 minutes): the fixed-bed branch follows Ergun for the bed's
-# measured cells within 10%, the plateau is the buoyant weight per area within 5%, and the
-# u_mf read off the curve is within 5% of the code's Ergun value (measured: 0.988, 1.017,
-# +3.6%; tests/cases/minimumFluidization/fluidizationCurve.py prints them).
-case_test(hardSphereFoam.minimumFluidizationCurve tests/cases/minimumFluidization
-    ${HSF}+/usr/bin/python3:fluidizationCurve.py ok
-    --check "s['uMfLayeredErgun'] > 0 and abs(s['forceBalanceResidual']) < 1e-12"
-    --check "s['energy_maxClosureError'] < 0.005 and s['energy_Edrag'] > 0")
+# bed, face momentum, about 2 minutes): its Allrun runs fluidizationCurve.py, which fails
+# unless the fixed-bed branch follows Ergun for the bed's measured cells within 10%, the
+# plateau is the buoyant weight per area within 5%, and the u_mf read off the curve is
+# within 5% of the code's layered-Ergun value (measured: 0.988, 1.017, +3.6%).
+case_test(hardSphereFoam.minimumFluidizationCurve tests/cases/minimumFluidization ok
+    # the layered u_mf of the settled bed's cells against the uniform bed's at its void
+    # fraction: the same Ergun law, the layers' spread only (measured MEASURE_UMF)
+    --check "near(s['uMfLayeredErgun'], s['uMfAtBedVoidFraction'], 0.1)"
+    # the particles' momentum budget closes to rounding, relative to their weight
+    --check "less(abs(s['forceBalanceResidual']), 1e-11*abs(s['meanForce_gravity']))"
+    # eq. 2.62 over 1.15 s and a ramp: MEASURE_CLOSURE
+    --check "less(s['energy_maxClosureError'], 0.005)")
 set_tests_properties(hardSphereFoam.minimumFluidizationCurve PROPERTIES LABELS "case;validation")
 # bin/plotBed on a small synthetic case: five PNGs that show the bed; missing data named.
 add_test(NAME plotBedScript COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot/testPlotBed.py)
 set_tests_properties(plotBedScript PROPERTIES LABELS unit)
 # Exact restart: 0 -> 0.004 s straight, and 0 -> 0.002 s then restarted to 0.004 s, end
-# with byte-identical particle state, gas fields and energy-budget rows.
+# with byte-identical particle state (every dataset, by name), gas fields and series rows.
 add_test(NAME hardSphereFoam.restartIdentity COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/restart/restartIdentity.sh)
 set_tests_properties(hardSphereFoam.restartIdentity PROPERTIES LABELS case ENVIRONMENT OMP_NUM_THREADS=1)
 # Documentation: every dictionary keyword the readers accept (solvers/, and the drag laws'

@@ -1,62 +1,143 @@
 #!/usr/bin/env bash
 # Exact restart of hardSphereFoam: the bubbling bed run 0 -> 0.004 s without a stop, and
-# run 0 -> 0.002 s then restarted from its write time to 0.004 s, must end with the same
-# particle state (every array of <time>/uniform/dpmState.h5: positions, velocities,
-# spins, clock, collision counts, dissipation, wall impulses, force work, budgets) byte for
-# byte (the engine's list-build and prediction counters are bookkeeping and may differ), the
-# same gas fields U, p, phi, alphaPhi, alpha, and the same rows in every time series.
+# run 0 -> 0.002 s then restarted from its write time to 0.004 s, must end with
+# - the same particle and coupling state: every dataset of <time>/uniform/dpmState.h5,
+#   compared by name, byte for byte, except the engine's bookkeeping (list builds, stale
+#   events, pair predictions: they depend on when lists were made) and wall-clock timings,
+#   and with times from OpenFOAM's clock to 1e-12 s (it restarts from the written time);
+# - the same files in the time folder (U, p, phi, alpha, the particle fields, ...), byte for
+#   byte (OpenFOAM's uniform/time: its time value to 1e-12 s);
+# - the same rows in every postProcessing/*.dat series (the time column to 1e-12 s).
+# Both runs use the tutorial's own Allrun (./Allrun <endTime>) on copies of the case; the
+# restart is hardSphereFoam with startFrom latestTime set by foamDictionary on the copy.
 set -uo pipefail
 repo="$(cd "$(dirname "$0")/../../.." && pwd)"
 work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
+trap '[ -n "${HSF_KEEP_CASE:-}" ] && { rm -rf "$HSF_KEEP_CASE"; cp -r "$work" "$HSF_KEEP_CASE"; }; rm -rf "$work"' EXIT
 # shellcheck disable=SC1091
 source "$repo/bin/openfoamEnv" || exit 1
-setTimes() { foamDictionary -entry "$2" -set "$3" "$1/system/controlDict" > /dev/null; }
+# shellcheck disable=SC1091
+. "${WM_PROJECT_DIR:?}"/bin/tools/RunFunctions    # runApplication (not written for set -u)
+allrun() {  # case endTime
+    (cd "$1" && ./Allrun "$2") > "$1/log.Allrun" 2>&1 || { tail -30 "$1/log.Allrun"; exit 1; }
+}
 for run in straight restarted; do
     cp -r "$repo/tutorials/bubblingBed" "$work/$run"
-    (cd "$work/$run" && ./Allclean > /dev/null 2>&1; blockMesh > log.blockMesh 2>&1) || exit 1
-    setTimes "$work/$run" writeInterval 0.002
+    (cd "$work/$run" && ./Allclean) > /dev/null 2>&1 || exit 1
+    foamDictionary -entry writeInterval -set 0.002 "$work/$run/system/controlDict" > /dev/null || exit 1
 done
-setTimes "$work/straight" endTime 0.004
-(cd "$work/straight" && hardSphereFoam > log 2>&1) || { tail -20 "$work/straight/log"; exit 1; }
-setTimes "$work/restarted" endTime 0.002
-(cd "$work/restarted" && hardSphereFoam > log.1 2>&1) || { tail -20 "$work/restarted/log.1"; exit 1; }
-setTimes "$work/restarted" endTime 0.004
-setTimes "$work/restarted" startFrom latestTime
-(cd "$work/restarted" && hardSphereFoam > log.2 2>&1) || { tail -20 "$work/restarted/log.2"; exit 1; }
-grep -q "Restarted the particles from" "$work/restarted/log.2" || { echo "FAIL: no restart in the log"; exit 1; }
-/usr/bin/python3 - "$work/straight" "$work/restarted" <<'PY'
-import sys, h5py, numpy as np
-a, b = sys.argv[1], sys.argv[2]
-fa, fb = h5py.File(f"{a}/0.004/uniform/dpmState.h5", "r"), h5py.File(f"{b}/0.004/uniform/dpmState.h5", "r")
-bad = [k for k in fa if k not in fb or fa[k][()].tobytes() != fb[k][()].tobytes()]
-wall = ("sim.engine",)    # holds wall-clock timings besides the counters
-bad = [k for k in bad if k not in wall]
-# coupling.statistics ends with the time of the next series row, from OpenFOAM's clock
-if "coupling.statistics" in bad:
-    ca, cb = fa["coupling.statistics"][()], fb["coupling.statistics"][()]
-    if ca[:-1].tobytes() == cb[:-1].tobytes() and abs(ca[-1] - cb[-1]) < 1e-12:
-        bad.remove("coupling.statistics")
-    else:
-        print("coupling.statistics", ca, cb)
-ea, eb = fa["sim.engine"][()], fb["sim.engine"][()]
-# physics: collisions with particles and walls, steps, most in one step, dissipation and
-# wall impulses; list builds, stale events and predictions depend on when lists were made
-physics = [0, 1, 5, 6] + list(range(11, len(ea)))
-diff = [k for k in physics if ea[k].tobytes() != eb[k].tobytes()]
-if diff: bad.append(f"sim.engine entries {diff}")
-for field in ("U", "p", "phi", "alphaPhi", "alpha"):
-    if open(f"{a}/0.004/{field}").read() != open(f"{b}/0.004/{field}").read(): bad.append(field)
-# every row of every series: the same values (the time column to 1e-12: OpenFOAM's clock
-# restarts from the written time)
-for series in ("energyBudget", "flowStructure", "bedPressureDrop", "particleForceBalance",
-               "momentumExchange", "tracers", "voidFractionProbes"):
-    ra = np.loadtxt(f"{a}/postProcessing/{series}.dat", ndmin=2)
-    rb = np.loadtxt(f"{b}/postProcessing/{series}.dat", ndmin=2)
+allrun "$work/straight" 0.004
+allrun "$work/restarted" 0.002
+for entry in "endTime 0.004" "startFrom latestTime"; do
+    # shellcheck disable=SC2086
+    foamDictionary -entry ${entry% *} -set ${entry#* } "$work/restarted/system/controlDict" > /dev/null || exit 1
+done
+(set +u; cd "$work/restarted" && runApplication -s restart hardSphereFoam) > /dev/null \
+    || { tail -20 "$work/restarted/log.hardSphereFoam.restart"; exit 1; }
+grep -q "Restarted the particles from" "$work/restarted/log.hardSphereFoam.restart" \
+    || { echo "FAIL: no restart in the log"; tail -20 "$work/restarted/log.hardSphereFoam.restart"; exit 1; }
+
+/usr/bin/python3 - "$work/straight" "$work/restarted" 0.004 <<'PY'
+import filecmp, os, re, sys
+import h5py, numpy as np
+
+a, b, t = sys.argv[1:4]
+bad = []
+
+# -- the state file, every dataset by name
+# The engine's bookkeeping and wall-clock timings may differ; times from OpenFOAM's clock
+# may differ by rounding (1e-12 s).
+skipped = re.compile(r"(?i)(staleEvents|listBuilds|pairPredictions|seconds|wallTime)$")
+clock = re.compile(r"(?i)(nextRow|time)$")
+# Unnamed vectors of state files that predate one named entry per value, named here in
+# the order the code wrote them (dpmLib Simulation::save, the solver's saveState), so that
+# the rules above apply to them too; remove once no such vector is written.
+legacy = {
+    "sim.engine": ["particleCollisions", "wallCollisions", "staleEvents", "listBuilds",
+                   "forcedListBuilds", "steps", "maxCollisionsInStep", "pairPredictions",
+                   "predictSeconds", "listSeconds", "eventSeconds", "dissipationParticleNormal",
+                   "dissipationParticleTangential", "dissipationWallNormal",
+                   "dissipationWallTangential"] + [f"wallImpulse{w}{k}" for w in range(6) for k in "xyz"],
+    "coupling.statistics": ["dpSum", "dpSum2", "nDp", "maxExchangeError", "statisticsStarted",
+                            "dp", "bedHeight", "bedVoidFraction", "uMfBed", "uMfLayered", "nextRow"],
+}
+
+
+def datasets(path):
+    """Every dataset of the file by its full name; legacy vectors split into named values."""
+    out = {}
+    with h5py.File(path, "r") as f:
+        def visit(name, obj):
+            if isinstance(obj, h5py.Dataset):
+                value = obj[()]
+                names = legacy.get(name)
+                if names and np.ndim(value) == 1 and len(value) == len(names):
+                    out.update({f"{name}.{n}": value[k:k + 1] for k, n in enumerate(names)})
+                else:
+                    out[name] = np.asarray(value)
+        f.visititems(visit)
+    return out
+
+
+sa, sb = (datasets(f"{c}/{t}/uniform/dpmState.h5") for c in (a, b))
+if sa.keys() != sb.keys():
+    bad.append(f"dpmState.h5 entries only in one run: {sorted(sa.keys() ^ sb.keys())}")
+compared, ignored = 0, []
+for name in sorted(sa.keys() & sb.keys()):
+    x, y = sa[name], sb[name]
+    if skipped.search(name):
+        ignored.append(name)
+        continue
+    compared += 1
+    if x.shape != y.shape or x.dtype != y.dtype:
+        bad.append(f"{name}: shape/type {x.shape} {x.dtype} vs {y.shape} {y.dtype}")
+    elif clock.search(name) and x.dtype.kind == "f":
+        if not np.allclose(x, y, rtol=0, atol=1e-12):
+            bad.append(f"{name}: {x} vs {y}")
+    elif x.tobytes() != y.tobytes():
+        bad.append(f"{name}: differs")
+particles = max((len(v) for k, v in sa.items() if k.endswith(".id")), default=0)
+
+# -- the time folder's files (fields), byte for byte
+files = 0
+for root, _, names in os.walk(f"{a}/{t}"):
+    for n in names:
+        rel = os.path.relpath(os.path.join(root, n), f"{a}/{t}")
+        if rel == "uniform/dpmState.h5":
+            continue
+        files += 1
+        other = f"{b}/{t}/{rel}"
+        if not os.path.isfile(other):
+            bad.append(f"{t}/{rel} (missing)")
+        elif rel == "uniform/time":
+            # OpenFOAM's clock: its value was summed from another start (1e-12 s)
+            la, lb = (open(f).read().splitlines() for f in (f"{a}/{t}/{rel}", other))
+            same = len(la) == len(lb) and all(
+                x == y or (x.split()[:1] == y.split()[:1] == ["value"]
+                           and abs(float(x.split()[1].rstrip(";")) - float(y.split()[1].rstrip(";"))) < 1e-12)
+                for x, y in zip(la, lb))
+            if not same:
+                bad.append(f"{t}/{rel}")
+        elif not filecmp.cmp(f"{a}/{t}/{rel}", other, shallow=False):
+            bad.append(f"{t}/{rel}")
+
+# -- every series, row by row
+series = sorted(n for n in os.listdir(f"{a}/postProcessing") if n.endswith(".dat"))
+rows = 0
+for name in series:
+    ra = np.loadtxt(f"{a}/postProcessing/{name}", ndmin=2)
+    rb = np.loadtxt(f"{b}/postProcessing/{name}", ndmin=2)
+    rows += len(ra)
     if ra.shape != rb.shape or len(ra) < 2 or not np.allclose(ra[:, 0], rb[:, 0], rtol=0, atol=1e-12) \
             or ra[:, 1:].tobytes() != rb[:, 1:].tobytes():
-        bad.append(f"{series}.dat")
-n = len(fa["sim.r0"])
-print(f"particles compared: {n}, arrays compared: {len(list(fa))}, differing: {bad}")
-sys.exit(1 if bad or n == 0 else 0)
+        bad.append(f"postProcessing/{name}")
+
+print(f"particles: {particles}; state entries compared: {compared} (bookkeeping and timings "
+      f"not compared: {', '.join(ignored)}); time-folder files: {files}; series: {len(series)} "
+      f"({rows} rows)")
+print(f"differing: {bad}")
+# a comparison of nothing proves nothing: the state holds the particles, the time folder the
+# gas fields, and the bed writes its seven series
+ok = not bad and particles > 0 and files >= 5 and len(series) >= 7
+sys.exit(0 if ok else 1)
 PY

@@ -174,6 +174,9 @@ case_test(hardSphereFoam.bubblingBedFirstSteps bubblingBed ok --args 0.01
     # eq. 2.62 closes: at worst one rounding per collision and per particle kick,
     # (1.9e4 + 1.6e6) x 1.1e-16 = 2e-10 (measured 1.4e-16)
     --check "less(s['energy_maxClosureError'], 1e-9)"
+    # every force is drag, -Vp grad p or gravity: no work lands in "other" (a force under
+    # another name would move its work there)
+    --check "s['energy_Eother'] == 0"
     # the bed rises as a block in its first 10 ms (every particle near one velocity), so the
     # work of drag and of -Vp grad p stand as their mean forces (measured -2.1%)
     --check "near(s['energy_Edrag']/s['energy_Ebuoy'], s['meanForce_drag']/s['meanForce_pressureGradient'], 0.05)"
@@ -191,7 +194,7 @@ case_test(hardSphereFoam.bubblingBedFirstSteps bubblingBed ok --args 0.01
     # packed bed hardly moves (the tracers rose about 1 mm; measured std 0.0014)
     --check "less(abs(s['probe0MeanVoidFraction'] - s['bedVoidFraction']), 0.02) and less(s['probe0StdVoidFraction'], 0.01)"
     # the pictures show something: a blank or one-colour picture has RGB std near 0
-    # (measured at least 0.2)
+    # (measured 0.13 to 0.35; the threshold of tests/plot/testPlotBed.py)
     --check "all(picture_contrast('postProcessing/' + f + '.png') > 0.05 for f in ('particles', 'voidFraction', 'pressureDrop', 'energyFractions', 'granularTemperature', 'voidFractionHistograms'))")
 # densityModel idealGas: a frozen bed at 0.1 bar; the gas expands on its way up.
 case_test(hardSphereFoam.idealGasExpansion tests/cases/idealGasBed ok
@@ -237,13 +240,18 @@ case_test(hardSphereFoam.faceMomentumRefusesCyclic tests/cases/fixedBed fail
 # plateau is the buoyant weight per area within 5%, and the u_mf read off the curve is
 # within 5% of the code's layered-Ergun value (measured: 0.988, 1.017, +3.6%).
 case_test(hardSphereFoam.minimumFluidizationCurve tests/cases/minimumFluidization ok
-    # the layered u_mf of the settled bed's cells against the uniform bed's at its void
-    # fraction: the same Ergun law, the layers' spread only (measured MEASURE_UMF)
-    --check "near(s['uMfLayeredErgun'], s['uMfAtBedVoidFraction'], 0.1)"
-    # the particles' momentum budget closes to rounding, relative to their weight
+    # (the summary's uMfLayeredErgun is checked by fluidizationCurve.py, against the u_mf read
+    # off the curve: a zero or NaN fails it)
+    # mu = 0 at the walls: a frictionless wall pushes normal to itself only, so the side walls
+    # carry nothing of the bed's weight, exactly
+    --check "s['meanForce_sideWalls'] == 0"
+    # the particles' momentum budget closes: rounding, relative to their weight (measured 2.5e-13)
     --check "less(abs(s['forceBalanceResidual']), 1e-11*abs(s['meanForce_gravity']))"
-    # eq. 2.62 over 1.15 s and a ramp: MEASURE_CLOSURE
-    --check "less(s['energy_maxClosureError'], 0.005)")
+    # eq. 2.62 closes over the 1.15 s to rounding: one rounding per collision, walking
+    # sqrt(2.1e8) x 1.1e-16 = 1.6e-12 (measured 6.7e-13; 1e-9 leaves a factor 600); every
+    # force is drag, -Vp grad p or gravity, so no work lands in "other" (a force under
+    # another name would move its work there)
+    --check "less(s['energy_maxClosureError'], 1e-9) and s['energy_Eother'] == 0")
 set_tests_properties(hardSphereFoam.minimumFluidizationCurve PROPERTIES LABELS "case;validation")
 # bin/plotBed on a small synthetic case: five PNGs that show the bed; missing data named.
 add_test(NAME plotBedScript COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot/testPlotBed.py)

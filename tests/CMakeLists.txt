@@ -11,8 +11,11 @@ set(DPM_UNIT_TESTS_ENGINE
     engine/engineTest
     engine/eventQueueTest
     engine/kineticTheoryTest
-    coupling/couplingKernelsTest
+    coupling/overlapTest
+    coupling/voidFractionTest
+    coupling/gridWeightsTest
     drag/dragTest
+    drag/dragValuesTest
     closures/fluidizationTest
 )
 set(DPM_UNIT_TESTS_FILES

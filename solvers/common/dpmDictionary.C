@@ -38,6 +38,21 @@ scalar readInRange(const dictionary& dict, const word& key, scalar lo, scalar hi
     return value;
 }
 
+//- softSphereCoeffs (defaults in dpm::SoftSphereSettings; read whatever the model).
+void readSoftSphere(const dictionary& dict, dpm::SoftSphereSettings& s)
+{
+    dpmDictionary::checkKeywords
+    (
+        dict, {"kn", "maxOverlap", "impactVelocity", "stepsPerContact", "tangentialStiffnessRatio", "overlapLimit"}
+    );
+    s.kn = readInRange(dict, "kn", 0, GREAT, s.kn, false);
+    s.maxOverlap = readInRange(dict, "maxOverlap", SMALL, 0.5, s.maxOverlap, false);
+    s.impactVelocity = readInRange(dict, "impactVelocity", SMALL, GREAT, s.impactVelocity, false);
+    s.stepsPerContact = static_cast<int>(readInRange(dict, "stepsPerContact", 1, 1e6, s.stepsPerContact, false));
+    s.tangentialStiffnessRatio = readInRange(dict, "tangentialStiffnessRatio", 0, 10, s.tangentialStiffnessRatio, false);
+    s.overlapLimit = readInRange(dict, "overlapLimit", SMALL, 1, s.overlapLimit, false);
+}
+
 dpm::CollisionCoefficients readCollisionCoefficients(const dictionary& dict)
 {
     dpmDictionary::checkKeywords(dict, {"e", "mu", "beta0"});
@@ -153,7 +168,7 @@ dpm::Settings Foam::dpmDictionary::readSettings
 {
     wordList allowed
     (
-        {"particleModel", "dimension", "domain", "species", "collision", "neighbourList",
+        {"particleModel", "softSphereCoeffs", "dimension", "domain", "species", "collision", "neighbourList",
          "externalAcceleration", "initialParticles", "nThreads", "progressInterval", "diagnostics"}
     );
     allowed.append(extraKeywords);
@@ -167,6 +182,7 @@ dpm::Settings Foam::dpmDictionary::readSettings
             << "Unknown particleModel " << s.particleModel << " in " << dict.name()
             << "; valid models: " << wordList(models.begin(), models.end()) << exit(FatalIOError);
     }
+    readSoftSphere(dict.subOrEmptyDict("softSphereCoeffs"), s.softSphere);
     s.domain.dimension = dict.get<label>("dimension");
     if (s.domain.dimension != 2 && s.domain.dimension != 3)
     {

@@ -56,7 +56,8 @@ int main(int argc, char *argv[])
         auto run = dpm::makeParticleRun(settings, fill);
         run->startDiagnostics(diagnostics, runTime.globalPath()/"postProcessing");
         const dpm::RunStart start = dpm::runStart(*run);
-        Info<< "Particles: " << label(run->nParticles()) << ", steps: " << nSteps << nl << endl;
+        Info<< "Particle model: " << run->modelDescription() << nl
+            << "Particles: " << label(run->nParticles()) << ", steps: " << nSteps << nl << endl;
 
         clockTime clock;
         scalar lastReport = 0;

@@ -211,7 +211,7 @@ ParticleStore<D> listedParticles(const Settings& s, const InitialFill& fill, boo
 }
 
 template<int D>
-void validateParticles(const ParticleStore<D>& p, const Box<D>& box, const std::string& where)
+void validateParticles(const ParticleStore<D>& p, const Box<D>& box, const std::string& where, bool overlapsAllowed)
 {
     double maxR = 0;
     for (std::size_t i = 0; i < p.size(); ++i)
@@ -223,7 +223,7 @@ void validateParticles(const ParticleStore<D>& p, const Box<D>& box, const std::
         for (int d = 0; d < D && os.tellp() == 0; ++d)
         {
             const double x = p.r[d][i];
-            const double margin = box.periodic[d] ? 0.0 : R*(1.0 - 1e-9);
+            const double margin = box.periodic[d] || overlapsAllowed ? 0.0 : R*(1.0 - 1e-9);
             if (!(x >= box.lo[d] + margin && x <= box.hi[d] - margin))
                 os << "lies outside the domain: coordinate " << d << " = " << x << " m, allowed ["
                    << box.lo[d] + margin << ", " << box.hi[d] - margin << "]";
@@ -231,6 +231,7 @@ void validateParticles(const ParticleStore<D>& p, const Box<D>& box, const std::
         if (os.tellp() != 0)
             throw Error(where + ": particle " + std::to_string(p.id[i]) + " " + os.str());
     }
+    if (overlapsAllowed) return;
     NeighbourList<D> contacts;
     double minR = maxR;
     for (double R : p.radius) minR = std::min(minR, R);
@@ -263,7 +264,7 @@ template ParticleStore<2> generateParticles(const Settings&, const InitialFill&,
 template ParticleStore<2> listedParticles(const Settings&, const InitialFill&, bool);
 template ParticleStore<3> listedParticles(const Settings&, const InitialFill&, bool);
 template ParticleStore<3> generateParticles(const Settings&, const InitialFill&, bool);
-template void validateParticles(const ParticleStore<2>&, const Box<2>&, const std::string&);
-template void validateParticles(const ParticleStore<3>&, const Box<3>&, const std::string&);
+template void validateParticles(const ParticleStore<2>&, const Box<2>&, const std::string&, bool);
+template void validateParticles(const ParticleStore<3>&, const Box<3>&, const std::string&, bool);
 
 } // namespace dpm

@@ -48,9 +48,10 @@ EnergyBudgetRow EnergyBudget<D>::now() const
     r.drag = workOf(ForceRole::drag) - dragStart_;
     r.buoyancy = workOf(ForceRole::pressureGradient) - buoyancyStart_;
     r.otherWork = otherWork() - otherStart_;
-    r.initialTotal = start_.potential + start_.kinetic + start_.rotational;
+    r.elastic = e.elastic;
+    r.initialTotal = start_.potential + start_.kinetic + start_.rotational + start_.elastic;
     const double dsp = r.dissipated.total();
-    const double residual = r.potentialKicks + r.kinetic + r.rotational + dsp - r.drag - r.buoyancy
+    const double residual = r.potentialKicks + r.kinetic + r.rotational + r.elastic + dsp - r.drag - r.buoyancy
                           - r.otherWork - r.initialTotal;
     const double den = r.denominator();
     if (den != 0)
@@ -70,7 +71,7 @@ std::vector<std::string> EnergyBudget<D>::columns()
 {
     return {"time", "Ekin", "Erot", "Epot", "EpotKicks", "Edsp", "EdspParticleNormal",
             "EdspParticleTangential", "EdspWallNormal", "EdspWallTangential", "Edrag", "Ebuoy",
-            "Eother", "closureError", "splittingError", "fKin", "fRot", "fPot", "fDsp"};
+            "Eother", "closureError", "splittingError", "fKin", "fRot", "fPot", "fDsp", "Eelastic"};
 }
 
 template<int D>
@@ -79,7 +80,7 @@ std::vector<double> EnergyBudget<D>::values(const EnergyBudgetRow& r)
     const Dissipation& d = r.dissipated;
     return {r.time, r.kinetic, r.rotational, r.potential, r.potentialKicks, d.total(),
             d.particleNormal, d.particleTangential, d.wallNormal, d.wallTangential, r.drag,
-            r.buoyancy, r.otherWork, r.closureError, r.splittingError, r.fKin, r.fRot, r.fPot, r.fDsp};
+            r.buoyancy, r.otherWork, r.closureError, r.splittingError, r.fKin, r.fRot, r.fPot, r.fDsp, r.elastic};
 }
 
 //- The start values, each with its entry name.
@@ -87,9 +88,9 @@ template<int D>
 template<class Self>
 auto EnergyBudget<D>::startEntries(Self& b)
 {
-    return std::array<std::pair<const char*, decltype(&b.gravityStart_)>, 11>
+    return std::array<std::pair<const char*, decltype(&b.gravityStart_)>, 12>
     {{
-        {"kinetic", &b.start_.kinetic}, {"rotational", &b.start_.rotational},
+        {"kinetic", &b.start_.kinetic}, {"rotational", &b.start_.rotational}, {"elastic", &b.start_.elastic},
         {"potential", &b.start_.potential},
         {"dissipationParticleNormal", &b.dissipatedStart_.particleNormal},
         {"dissipationParticleTangential", &b.dissipatedStart_.particleTangential},

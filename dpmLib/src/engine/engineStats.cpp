@@ -12,12 +12,13 @@ namespace {
 template<class Stats>
 auto counters(Stats& st)
 {
-    return std::array<std::pair<const char*, decltype(&st.steps)>, 8>
+    return std::array<std::pair<const char*, decltype(&st.steps)>, 9>
     {{
         {"particleCollisions", &st.particleCollisions}, {"wallCollisions", &st.wallCollisions},
         {"staleEvents", &st.staleEvents}, {"listBuilds", &st.listBuilds},
         {"forcedListBuilds", &st.forcedListBuilds}, {"steps", &st.steps},
-        {"maxCollisionsInStep", &st.maxCollisionsInStep}, {"pairPredictions", &st.pairPredictions}
+        {"maxCollisionsInStep", &st.maxCollisionsInStep}, {"pairPredictions", &st.pairPredictions},
+        {"subSteps", &st.subSteps}
     }};
 }
 

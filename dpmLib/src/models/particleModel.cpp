@@ -2,6 +2,7 @@
 #include "dpm/models/particleModel.hpp"
 #include "dpm/core/error.hpp"
 #include "dpm/models/hardSphere/hardSphereModel.hpp"
+#include "dpm/models/softSphere/softSphereModel.hpp"
 
 #include <functional>
 #include <utility>
@@ -21,6 +22,8 @@ std::vector<std::pair<std::string, Factory<D>>> models()
     {
         {HardSphereModel<D>::typeName, [](ParticleStore<D>& p, const Settings& s, double t)
             { return std::make_unique<HardSphereModel<D>>(p, s, t); }},
+        {SoftSphereModel<D>::typeName, [](ParticleStore<D>& p, const Settings& s, double t)
+            { return std::make_unique<SoftSphereModel<D>>(p, s, t); }},
     };
 }
 

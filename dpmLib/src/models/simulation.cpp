@@ -128,6 +128,7 @@ EnergySnapshot Simulation<D>::energies() const
     EnergySnapshot e;
     e.kinetic = p_.kineticEnergy();
     e.rotational = p_.rotationalEnergy();
+    e.elastic = model_->storedEnergy();
     for (std::size_t i = 0; i < p_.size(); ++i)
         for (int d = 0; d < D; ++d) e.potential -= p_.mass[i]*s_.gravity[d]*p_.r[d][i];
     return e;
@@ -210,7 +211,7 @@ void Simulation<D>::restore(const StateSource& r, const std::string& prefix)
         for (int d = 0; d < 3; ++d) totals[k].impulse[d] = impulse[d];
     }
     p_ = std::move(p);
-    validateParticles(p_, Box<D>(s_.domain), "restart particles");
+    validateParticles(p_, Box<D>(s_.domain), "restart particles", model_->overlapsAllowed());
     startTime_ = r.scalar(prefix + "clock.startTime");
     steps_ = static_cast<long>(singleInt(r, prefix + "clock.steps"));
     time_ = r.scalar(prefix + "clock.time");

@@ -27,6 +27,9 @@ public:
     }
     void writeParticles() override { if (diagnostics_) diagnostics_->writeParticles(); }
     void addDiagnostics(Summary& s) const override { if (diagnostics_) diagnostics_->addTo(s); }
+    std::string modelType() const override { return sim_.model().type(); }
+    std::string modelDescription() const override { return sim_.model().description(); }
+    std::vector<std::pair<std::string, double>> modelFigures() const override { return sim_.model().figures(); }
     double time() const override { return sim_.time(); }
     std::size_t nParticles() const override { return sim_.particles().size(); }
     const EngineStats& stats() const override { return sim_.stats(); }
@@ -76,6 +79,8 @@ Summary runSummary(const ParticleRun& run, const RunStart& start, double wallTim
     const auto n = static_cast<long long>(run.nParticles());
     Summary s;
     s.add("nParticles", n);
+    s.add("particleModel", run.modelType());
+    for (const auto& [name, value] : run.modelFigures()) s.add("model_" + name, value);
     s.add("simulatedTime", simulated);
     s.add("steps", static_cast<long long>(st.steps));
     s.add("wallTime", wallTime);

@@ -15,6 +15,7 @@ void dpmCouplingOf<D>::writeSummary() const
     dpm::Summary s;
     s.add("nParticles", static_cast<long long>(sim.particles().size()));
     s.add("particleModel", sim.model().type());
+    for (const auto& [name, value] : sim.model().figures()) s.add("model_" + name, value);
     s.add("simulatedTime", simulated);
     s.add("wallTime", wall);
     s.add("wallSecondsPerSimulatedSecond", simulated > 0 ? wall/simulated : 0.0);

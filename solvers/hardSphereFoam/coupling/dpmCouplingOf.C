@@ -61,8 +61,8 @@ dpmCouplingOf<D>::dpmCouplingOf
     }
     start_ = dpm::RunStart{phase_.sim().energies(), 0.0, phase_.sim().time()};
     bed_.measure("initial");
-    Info<< "Particles: " << label(phase_.sim().particles().size()) << " (particleModel "
-        << phase_.sim().model().type() << "), gas density " << gas_.density << " kg/m3"
+    Info<< "Particle model: " << phase_.sim().model().description() << nl
+        << "Particles: " << label(phase_.sim().particles().size()) << ", gas density " << gas_.density << " kg/m3"
         << ", u_mf (Ergun force balance) = " << phase_.uMf() << " m/s, terminal velocity "
         << phase_.uTerminal() << " m/s"
         << ", inlet superficial velocity " << inlet_.superficial(phase_.now()) << " m/s" << nl

@@ -23,7 +23,8 @@ ParticleStore<D> listedParticles(const Settings& s, const InitialFill& fill, boo
 //- Stop with a message naming the particle if any particle lies outside the
 //  domain, has a non-positive radius, or overlaps another one.
 template<int D>
-void validateParticles(const ParticleStore<D>& p, const Box<D>& box, const std::string& where);
+void validateParticles(const ParticleStore<D>& p, const Box<D>& box, const std::string& where,
+                       bool overlapsAllowed = false);
 
 //- Largest solids fraction the lattice fill reaches in a region (for messages).
 double maxLatticeFraction(int dimension);

@@ -47,6 +47,19 @@ struct NeighbourListSettings
     int capacity = 0;                   // neighbours per particle; 0: close-packing estimate
 };
 
+//- The softSphere model (softSphereCoeffs): a linear spring-dashpot normal force with its
+//  damping from the normal restitution e, a Cundall-Strack tangential spring with Coulomb
+//  limit mu whose stiffness reproduces beta0 for a sticking contact, sub-steps per contact.
+struct SoftSphereSettings
+{
+    double kn = 0;                  // normal stiffness (N/m); 0: from maxOverlap at impactVelocity
+    double maxOverlap = 0.01;       // target maximum overlap / diameter of a head-on impact ...
+    double impactVelocity = 1.0;    // ... at this normal speed (m/s), elastic, equal particles
+    int stepsPerContact = 20;       // sub-step = shortest contact time / this
+    double tangentialStiffnessRatio = 0;    // kt/kn; 0: from beta0 (see contactLaw.hpp)
+    double overlapLimit = 0.1;      // stop when an overlap exceeds this fraction of a diameter
+};
+
 struct Settings
 {
     std::string particleModel = "hardSphere";   // models/particleModel.hpp: how particles move in DT
@@ -61,6 +74,7 @@ struct Settings
     double deltaT = 1e-4;                 // DT of section 2.2 (s)
     double maxCollisionsPerParticleStep = 1e4; // stop as inelastic collapse beyond this
     int nThreads = 0;                     // 0: all available cores
+    SoftSphereSettings softSphere;
 };
 
 //- How initial particles are placed.

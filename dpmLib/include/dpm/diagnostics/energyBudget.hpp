@@ -18,6 +18,7 @@ struct EnergyBudgetRow
     Dissipation dissipated;                 // eqs. 2.27-2.29 summed, by partner and part
     double drag = 0, buoyancy = 0;          // eqs. 2.60, 2.61: work of drag and -Vp grad p
     double otherWork = 0;                   // any other external force (a body force)
+    double elastic = 0;                     // stored in contact springs (soft spheres)
     double initialTotal = 0;                // E_tot^0, eq. 2.63
     double closureError = 0;                // eq. 2.62 residual / denominator
     double splittingError = 0;              // (potential - potentialKicks) / denominator

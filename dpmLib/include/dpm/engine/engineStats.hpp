@@ -25,6 +25,7 @@ struct EngineStats
     std::int64_t steps = 0;
     std::int64_t maxCollisionsInStep = 0;
     std::int64_t pairPredictions = 0;
+    std::int64_t subSteps = 0;           // time-driven models: integration sub-steps
     double predictSeconds = 0;           // wall time in full re-predictions
     double listSeconds = 0;              // wall time in list builds
     double eventSeconds = 0;             // wall time processing events

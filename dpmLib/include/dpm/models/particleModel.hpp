@@ -7,6 +7,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace dpm {
@@ -21,11 +22,17 @@ public:
     virtual ~ParticleModel() = default;
     //- Its name in constant/dpmProperties (`particleModel <name>;`).
     virtual std::string type() const = 0;
+    //- One line for the log at start-up (a soft model: stiffness, contact time, sub-step).
+    virtual std::string description() const { return type(); }
+    //- Figures of the model for the summary (summary keys model_<name>).
+    virtual std::vector<std::pair<std::string, double>> figures() const { return {}; }
     //- Move every particle from the model's time to tEnd with its collisions or contacts;
     //  velocities may have changed arbitrarily since the last call (the force kicks).
     virtual void advanceTo(double tEnd) = 0;
     //- Collision counters, dissipation (eqs. 2.27-2.29) and wall impulses so far.
     virtual const EngineStats& stats() const = 0;
+    //- Whether particles may overlap (soft contacts): a restart then checks positions only.
+    virtual bool overlapsAllowed() const { return false; }
     //- Elastic energy stored in contacts now, for the energy budget (0 for hard spheres).
     virtual double storedEnergy() const { return 0.0; }
     //- The model's own state for a bit-identical restart (names start with prefix).

@@ -20,6 +20,7 @@ void checkSettings(const Settings& s);
 struct EnergySnapshot
 {
     double kinetic = 0, rotational = 0, potential = 0;
+    double elastic = 0;     //- stored in contact springs (soft spheres; 0 for hard spheres)
 };
 
 //- Each step (section 2.2): the external forces change all velocities explicitly

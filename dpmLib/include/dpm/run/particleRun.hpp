@@ -27,6 +27,10 @@ public:
     //- The particle snapshot (at a write time), if particleOutput is on.
     virtual void writeParticles() = 0;
     virtual void addDiagnostics(Summary& s) const = 0;
+    //- The particle model that runs (its name, its start-up line and summary figures).
+    virtual std::string modelType() const = 0;
+    virtual std::string modelDescription() const = 0;
+    virtual std::vector<std::pair<std::string, double>> modelFigures() const = 0;
 };
 
 //- Build the particles InitialFill describes (validated) and a simulation of them.

@@ -1,0 +1,67 @@
+// The softSphere particle model: time-driven DEM (linear spring-dashpot, Cundall-Strack) sub-stepped within DT.
+#pragma once
+#include "dpm/core/box.hpp"
+#include "dpm/models/particleModel.hpp"
+#include "dpm/models/softSphere/contactLaw.hpp"
+#include "dpm/models/softSphere/contactList.hpp"
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace dpm {
+
+//- Within each DT (after the force kicks of eq. 2.34, as for hard spheres) the contact
+//  forces of contactLaw.hpp are integrated with velocity Verlet (kick-drift-kick) in
+//  sub-steps of the shortest contact time / stepsPerContact. Dissipation is what the
+//  dashpots take (gamma_n v_n^2 per unit time) and what Coulomb sliding removes from the
+//  tangential springs; the springs' energy is storedEnergy(); whatever else the energy
+//  budget misses is the integrator's error (second order in the sub-step).
+template<int D>
+class SoftSphereModel final : public ParticleModel<D>
+{
+public:
+    static constexpr const char* typeName = "softSphere";
+    SoftSphereModel(ParticleStore<D>& particles, const Settings& s, double startTime);
+    std::string type() const override { return typeName; }
+    std::string description() const override;
+    void advanceTo(double tEnd) override;
+    const EngineStats& stats() const override { return stats_; }
+    double storedEnergy() const override;
+    bool overlapsAllowed() const override { return true; }
+    std::vector<std::pair<std::string, double>> figures() const override;
+    void save(StateSink& w, const std::string& prefix) const override;
+    void restore(const StateSource& r, const std::string& prefix, double time) override;
+    double subStep() const { return dt_; }
+    double contactTime() const { return tc_; }
+
+private:
+    //- Contact forces and torques at the positions and velocities now; dissipation over
+    //  `acting`, the time these forces act (a sub-step; half of one at the very start).
+    void computeForces(double acting);
+    void pairForce(PairContact& c, double acting);
+    void wallForce(std::size_t i, int w, double acting);
+    void kick(double h);
+    void drift(double h);
+    void checkOverlap(double delta, double diameter, const std::string& what) const;
+
+    ParticleStore<D>& p_;
+    Settings s_;
+    Box<D> box_;
+    ContactLaw pp_, pw_;
+    double tc_ = 0, dt_ = 0, time_ = 0, maxOverlap_ = 0;
+    std::array<std::vector<double>, D> F_;
+    std::array<std::vector<double>, rotationComponents<D>> T_;
+    ContactList<D> list_;
+    std::array<std::vector<std::array<double, 3>>, 2*D> wallXi_;
+    std::array<std::vector<char>, 2*D> wallTouching_;
+    std::array<std::array<double, 3>, 6> wallForce_{};
+    //- Velocities and spins at the force evaluation: the half-step ones advanced by the
+    //  last forces over the half step (second order for the dashpots and springs).
+    std::array<std::vector<double>, D> vAt_;
+    std::array<std::vector<double>, rotationComponents<D>> wAt_;
+    EngineStats stats_;
+    bool forcesValid_ = false;
+};
+
+} // namespace dpm

@@ -1,0 +1,232 @@
+// The softSphere model's sub-stepping: kick-drift-kick with linear spring-dashpot and Cundall-Strack contacts.
+#include "dpm/models/softSphere/softSphereModel.hpp"
+#include "dpm/core/error.hpp"
+#include "dpm/core/geometry.hpp"
+#include "dpm/engine/collision.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace dpm {
+
+template<int D>
+SoftSphereModel<D>::SoftSphereModel(ParticleStore<D>& particles, const Settings& s, double startTime)
+:
+    p_(particles), s_(s), box_(s.domain), time_(startTime)
+{
+    const SoftSphereSettings& ss = s.softSphere;
+    if (!(ss.stepsPerContact >= 1 && ss.maxOverlap > 0 && ss.impactVelocity > 0 && ss.kn >= 0
+          && ss.overlapLimit > 0 && ss.tangentialStiffnessRatio >= 0))
+        throw Error("softSphereCoeffs: stepsPerContact >= 1, maxOverlap, impactVelocity, overlapLimit > 0,"
+                    " kn, tangentialStiffnessRatio >= 0 (0: derived)");
+    const Species& sp0 = s.species[0];
+    const double m0 = sp0.density*sphereVolumeOfRadius(sp0.radius);
+    const double kn = ss.kn > 0 ? ss.kn : stiffnessForOverlap(m0, 2*sp0.radius, ss.impactVelocity, ss.maxOverlap);
+    pp_ = ContactLaw(kn, s.particleParticle, ss.tangentialStiffnessRatio);
+    pw_ = ContactLaw(kn, s.particleWall, ss.tangentialStiffnessRatio);
+    tc_ = 1e300;
+    for (const Species& sp : s.species)
+    {
+        const double m = sp.density*sphereVolumeOfRadius(sp.radius);
+        tc_ = std::min({tc_, pp_.contactTime(0.5*m), pw_.contactTime(m)});
+    }
+    const long n = std::max(1L, static_cast<long>(std::ceil(s.deltaT/(tc_/ss.stepsPerContact))));
+    dt_ = s.deltaT/n;
+    for (auto& f : F_) f.assign(p_.size(), 0.0);
+    for (auto& t : T_) t.assign(p_.rotating ? p_.size() : 0, 0.0);
+    for (int w = 0; w < 2*D; ++w) { wallXi_[w].assign(p_.size(), {}); wallTouching_[w].assign(p_.size(), 0); }
+}
+
+template<int D>
+void SoftSphereModel<D>::checkOverlap(double delta, double diameter, const std::string& what) const
+{
+    if (delta <= s_.softSphere.overlapLimit*diameter) return;
+    std::ostringstream os;
+    os << "softSphere: " << what << " overlap by " << delta/diameter << " of a diameter at t = " << time_
+       << " s, above overlapLimit " << s_.softSphere.overlapLimit << ": the contacts are too soft for the"
+       << " impacts (normal stiffness kn = " << pp_.kn << " N/m); raise kn or lower maxOverlap in softSphereCoeffs";
+    throw Error(os.str());
+}
+
+template<int D>
+void SoftSphereModel<D>::pairForce(PairContact& c, double acting)
+{
+    const std::size_t i = c.i, j = c.j;
+    Vec<D> x;
+    for (int d = 0; d < D; ++d) x[d] = box_.minImage(d, p_.r[d][i] - p_.r[d][j]);
+    const double dist = x.norm(), Ri = p_.radius[i], Rj = p_.radius[j];
+    const double delta = Ri + Rj - dist;
+    if (delta <= 0) { c.touching = false; c.xi = {}; return; }
+    if (!c.touching) { c.touching = true; c.xi = {}; ++stats_.particleCollisions; }
+    checkOverlap(delta, 2*std::min(Ri, Rj), "particles " + std::to_string(p_.id[i]) + " and " + std::to_string(p_.id[j]));
+    maxOverlap_ = std::max(maxOverlap_, delta/(2*std::min(Ri, Rj)));
+    const Vec<D> n = x/dist;
+    const double mEff = p_.mass[i]*p_.mass[j]/(p_.mass[i] + p_.mass[j]);
+    Vec<D> vrel;
+    for (int d = 0; d < D; ++d) vrel[d] = vAt_[d][i] - vAt_[d][j];
+    AngVec<D> spin = AngVec<D>::Zero();
+    if (p_.rotating)
+        for (int k = 0; k < rotationComponents<D>; ++k) spin[k] = Ri*wAt_[k][i] + Rj*wAt_[k][j];
+    if (p_.rotating) vrel -= crossWN<D>(spin, n);
+    const double vn = vrel.dot(n), gamma = pp_.dampingCoefficient(mEff);
+    const double fn = pp_.kn*delta - gamma*vn;
+    stats_.dissipation.particleNormal += gamma*vn*vn*acting;
+    Vec<D> f = fn*n;
+    if (p_.rotating && pp_.mu > 0)
+    {
+        Vec<D> xi;
+        for (int d = 0; d < D; ++d) xi[d] = c.xi[d];
+        xi -= xi.dot(n)*n;                                  // the spring turns with the contact
+        xi += (vrel - vn*n)*acting;
+        Vec<D> ft = -pp_.kt()*xi;
+        const double limit = pp_.mu*std::max(fn, 0.0), ftNorm = ft.norm();
+        if (ftNorm > limit)                                 // Coulomb: slide, the spring gives up energy
+        {
+            const double scale = ftNorm > 0 ? limit/ftNorm : 0.0;
+            stats_.dissipation.particleTangential += 0.5*pp_.kt()*xi.squaredNorm()*(1.0 - scale*scale);
+            xi *= scale;
+            ft *= scale;
+        }
+        for (int d = 0; d < D; ++d) c.xi[d] = xi[d];
+        f += ft;
+        const AngVec<D> nf = crossNJ<D>(n, ft);
+        for (int k = 0; k < rotationComponents<D>; ++k) { T_[k][i] -= Ri*nf[k]; T_[k][j] -= Rj*nf[k]; }
+    }
+    for (int d = 0; d < D; ++d) { F_[d][i] += f[d]; F_[d][j] -= f[d]; }
+}
+
+template<int D>
+void SoftSphereModel<D>::wallForce(std::size_t i, int w, double acting)
+{
+    const double R = p_.radius[i];
+    const int dw = w/2;
+    const double dist = box_.wallDistance(w, p_.r[dw][i]), delta = R - dist;
+    if (delta <= 0) { wallTouching_[w][i] = 0; wallXi_[w][i] = {}; return; }
+    if (!wallTouching_[w][i]) { wallTouching_[w][i] = 1; wallXi_[w][i] = {}; ++stats_.wallCollisions; }
+    checkOverlap(delta, 2*R, "particle " + std::to_string(p_.id[i]) + " and wall " + std::to_string(w));
+    maxOverlap_ = std::max(maxOverlap_, delta/(2*R));
+    Vec<D> n = Vec<D>::Zero();
+    n[dw] = Box<D>::wallNormalSign(w);
+    Vec<D> vrel;
+    for (int d = 0; d < D; ++d) vrel[d] = vAt_[d][i];
+    AngVec<D> spin = AngVec<D>::Zero();
+    if (p_.rotating)
+        for (int k = 0; k < rotationComponents<D>; ++k) spin[k] = R*wAt_[k][i];
+    if (p_.rotating) vrel -= crossWN<D>(spin, n);
+    const double vn = vrel.dot(n), gamma = pw_.dampingCoefficient(p_.mass[i]);
+    const double fn = pw_.kn*delta - gamma*vn;
+    stats_.dissipation.wallNormal += gamma*vn*vn*acting;
+    Vec<D> f = fn*n;
+    if (p_.rotating && pw_.mu > 0)
+    {
+        Vec<D> xi;
+        for (int d = 0; d < D; ++d) xi[d] = wallXi_[w][i][d];
+        xi -= xi.dot(n)*n;
+        xi += (vrel - vn*n)*acting;
+        Vec<D> ft = -pw_.kt()*xi;
+        const double limit = pw_.mu*std::max(fn, 0.0), ftNorm = ft.norm();
+        if (ftNorm > limit)
+        {
+            const double scale = ftNorm > 0 ? limit/ftNorm : 0.0;
+            stats_.dissipation.wallTangential += 0.5*pw_.kt()*xi.squaredNorm()*(1.0 - scale*scale);
+            xi *= scale;
+            ft *= scale;
+        }
+        for (int d = 0; d < D; ++d) wallXi_[w][i][d] = xi[d];
+        f += ft;
+        const AngVec<D> nf = crossNJ<D>(n, ft);
+        for (int k = 0; k < rotationComponents<D>; ++k) T_[k][i] -= R*nf[k];
+    }
+    for (int d = 0; d < D; ++d) { F_[d][i] += f[d]; wallForce_[w][d] += f[d]; }
+}
+
+template<int D>
+void SoftSphereModel<D>::computeForces(double acting)
+{
+    for (int d = 0; d < D; ++d)
+    {
+        vAt_[d].resize(p_.size());
+        for (std::size_t i = 0; i < p_.size(); ++i) vAt_[d][i] = p_.v[d][i] + F_[d][i]*p_.invMass[i]*0.5*acting;
+    }
+    for (std::size_t k = 0; k < T_.size() && p_.rotating; ++k)
+    {
+        wAt_[k].resize(p_.size());
+        for (std::size_t i = 0; i < p_.size(); ++i) wAt_[k][i] = p_.omega[k][i] + T_[k][i]/p_.inertia[i]*0.5*acting;
+    }
+    for (auto& f : F_) std::fill(f.begin(), f.end(), 0.0);
+    for (auto& t : T_) std::fill(t.begin(), t.end(), 0.0);
+    wallForce_ = {};
+    if (list_.stale(p_, box_))
+    {
+        list_.build(p_, box_, s_.neighbourList.skin);
+        ++stats_.listBuilds;
+    }
+    for (PairContact& c : list_.pairs()) pairForce(c, acting);
+    for (int w = 0; w < 2*D; ++w)
+    {
+        if (!box_.hasWall(w)) continue;
+        for (std::size_t i = 0; i < p_.size(); ++i)
+        {
+            if (box_.wallDistance(w, p_.r[w/2][i]) < 0)
+                throw Error("softSphere: particle " + std::to_string(p_.id[i]) + " has passed through wall "
+                            + std::to_string(w) + " at t = " + std::to_string(time_)
+                            + " s: the sub-step is too long for the impact speeds; raise stepsPerContact or kn");
+            wallForce(i, w, acting);
+        }
+    }
+}
+
+template<int D>
+void SoftSphereModel<D>::kick(double h)
+{
+    for (int d = 0; d < D; ++d)
+        for (std::size_t i = 0; i < p_.size(); ++i) p_.v[d][i] += F_[d][i]*p_.invMass[i]*h;
+    for (int k = 0; k < static_cast<int>(T_.size()) && p_.rotating; ++k)
+        for (std::size_t i = 0; i < p_.size(); ++i) p_.omega[k][i] += T_[k][i]/p_.inertia[i]*h;
+    for (int w = 0; w < 2*D; ++w)
+        for (int d = 0; d < D; ++d) stats_.wallImpulse[w][d] += wallForce_[w][d]*h;
+}
+
+template<int D>
+void SoftSphereModel<D>::drift(double h)
+{
+    for (int d = 0; d < D; ++d)
+        for (std::size_t i = 0; i < p_.size(); ++i)
+        {
+            double& x = p_.r[d][i];
+            x += p_.v[d][i]*h;
+            x += box_.wrapShift(d, x);
+        }
+}
+
+template<int D>
+void SoftSphereModel<D>::advanceTo(double tEnd)
+{
+    const auto t0 = std::chrono::steady_clock::now();
+    const long n = std::max(1L, std::lround((tEnd - time_)/dt_));
+    const double h = (tEnd - time_)/n;
+    if (!forcesValid_) { computeForces(0.5*h); forcesValid_ = true; }
+    for (long k = 0; k < n; ++k)
+    {
+        kick(0.5*h);
+        drift(h);
+        time_ += h;
+        computeForces(h);
+        kick(0.5*h);
+    }
+    time_ = tEnd;
+    for (auto& t : p_.t) t = tEnd;
+    ++stats_.steps;
+    stats_.subSteps += n;
+    double check = 0;
+    for (int d = 0; d < D; ++d) for (double v : p_.v[d]) check += v*0.0;
+    if (!std::isfinite(check))
+        throw Error("softSphere: a particle velocity became non-finite by t = " + std::to_string(tEnd) + " s");
+    stats_.eventSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+template class SoftSphereModel<2>;
+template class SoftSphereModel<3>;
+
+} // namespace dpm

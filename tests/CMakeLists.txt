@@ -100,6 +100,21 @@ case_test(dpmRun.settlingBed settlingBed ok
     # eq. 3.7: Fr = theta/(g <h>), the summary's own values, to rounding
     --check "near(s['froudeTheta'], s['granularTemperature']/(g*s['bedMassCentre']), 1e-12)")
 
+# The settling bed with particleModel softSphere (kn for a 1% overlap at 0.5 m/s): it packs
+# as the hard-sphere bed does (the same bounds), comes to rest (measured 5.7e-9 (m/s)^2),
+# keeps its largest overlap below twice the 1% target (measured 1.7%, the fill falls from
+# up to 2 cm), and its energy budget closes to the integrator's error (measured 0.0065 of
+# the budget's denominator at 20 sub-steps per contact; second order, see softSphereTest).
+case_test(dpmRun.settlingBedSoftSphere settlingBed ok
+    --set ${P} particleModel softSphere
+    --set ${P} softSphereCoeffs {}
+    --set ${P} softSphereCoeffs/impactVelocity 0.5
+    --check "s['particleModel'] == 'softSphere' and s['model_subSteps'] > 0"
+    --check "between(0.80, s['nParticles']*pi/4*d**2/(L[0]*2*s['bedMassCentre']), pi/(2*sqrt(3)))"
+    --check "less(s['granularTemperatureEnd'], 1e-6)"
+    --check "less(s['model_maxOverlapFraction'], 0.02)"
+    --check "less(s['energy_maxClosureError'], 0.02)")
+
 # Bad input: a clear error naming file and keyword, non-zero exit, earlier summary kept.
 case_test(dpmRun.badRestitution granularGas fail --keep-summary
     --set ${P} collision/particleParticle/e 1.5
@@ -219,6 +234,21 @@ case_test(hardSphereFoam.bubblingBedFirstSteps bubblingBed ok --args 0.01
     # the pictures show something: a blank or one-colour picture has RGB std near 0
     # (measured 0.13 to 0.35; the threshold of tests/plot/testPlotBed.py)
     --check "all(picture_contrast('postProcessing/' + f + '.png') > 0.05 for f in ('particles', 'voidFraction', 'pressureDrop', 'energyFractions', 'granularTemperature', 'voidFractionHistograms'))")
+# The bubbling bed's first 100 steps with particleModel softSphere (kn for a 2% overlap at
+# 1 m/s, 34 sub-steps per DT): the momentum exchange is exact in every step (rounding,
+# measured 1e-14) and the particles' momentum budget closes (measured 3e-13 of the weight):
+# the coupling does not depend on the particle model; the overlaps stay small (measured
+# 0.3% of a diameter) and the energy budget closes to the integrator's error (measured 1e-7).
+case_test(hardSphereFoam.bubblingBedSoftSphereFirstSteps bubblingBed ok --args 0.01
+    --set ${P} particleModel softSphere
+    --set ${P} softSphereCoeffs {}
+    --set ${P} softSphereCoeffs/maxOverlap 0.02
+    --check "s['particleModel'] == 'softSphere'"
+    --check "less(s['maxMomentumExchangeRelativeError'], 1e-12)"
+    --check "less(abs(s['forceBalanceResidual']), 1e-11*abs(s['meanForce_gravity']))"
+    --check "less(s['model_maxOverlapFraction'], 0.02)"
+    --check "less(s['energy_maxClosureError'], 1e-4)")
+
 # densityModel idealGas: a frozen bed at 0.1 bar; the gas expands on its way up.
 case_test(hardSphereFoam.idealGasExpansion tests/cases/idealGasBed ok
     # isothermal ideal gas, mass conserved: outflow/inflow = p_in/p_out, to the pressure

@@ -56,7 +56,7 @@ int main(int argc, char *argv[])
         auto run = dpm::makeParticleRun(settings, fill);
         run->startDiagnostics(diagnostics, runTime.globalPath()/"postProcessing");
         const dpm::RunStart start = dpm::runStart(*run);
-        Info<< "Particle model: " << run->modelDescription() << nl
+        Info<< "Particle model: " << run->modelDescription().c_str() << nl
             << "Particles: " << label(run->nParticles()) << ", steps: " << nSteps << nl << endl;
 
         clockTime clock;

@@ -4,7 +4,9 @@
 set -euo pipefail
 repo="$(cd "$(dirname "$0")/../.." && pwd)"
 build="$repo/build-sanitize"
-cmake -S "$repo" -B "$build" -DCMAKE_BUILD_TYPE=Debug -DDPM_SANITIZE=ON > "$build.log" 2>&1 \
+# -O1: the unit tests run several times faster than at -O0 under the sanitizers (debug info
+# and assertions kept)
+cmake -S "$repo" -B "$build" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-g -O1" -DDPM_SANITIZE=ON > "$build.log" 2>&1 \
     || { cat "$build.log"; exit 1; }
 cmake --build "$build" -j "$(nproc)" > "$build.log" 2>&1 || { tail -50 "$build.log"; exit 1; }
 # detect_odr_violation=2: also report ODR clashes between equally sized definitions

@@ -61,7 +61,7 @@ dpmCouplingOf<D>::dpmCouplingOf
     }
     start_ = dpm::RunStart{phase_.sim().energies(), 0.0, phase_.sim().time()};
     bed_.measure("initial");
-    Info<< "Particle model: " << phase_.sim().model().description() << nl
+    Info<< "Particle model: " << phase_.sim().model().description().c_str() << nl
         << "Particles: " << label(phase_.sim().particles().size()) << ", gas density " << gas_.density << " kg/m3"
         << ", u_mf (Ergun force balance) = " << phase_.uMf() << " m/s, terminal velocity "
         << phase_.uTerminal() << " m/s"

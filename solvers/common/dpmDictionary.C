@@ -113,6 +113,13 @@ void readNeighbourList(const dictionary& dict, dpm::Settings& s)
             << "neighbour list too small: skin = " << skin << " (in particle diameters) in "
             << dict.name() << " must be > 0 (typical 0.2 to 1)" << exit(FatalIOError);
     }
+    if (!(skin <= 10))
+    {
+        FatalIOErrorInFunction(dict)
+            << "skin = " << skin << " (in particle diameters) in " << dict.name()
+            << " is outside its range (0, 10]: each particle's list would hold of the order of skin^dimension"
+            << " neighbours (typical 0.2 to 1)" << exit(FatalIOError);
+    }
     s.neighbourList.skin = skin*dMax;
     s.neighbourList.updateInterval =
         readInRange(dict, "updateInterval", VSMALL, GREAT, GREAT, false);
@@ -188,8 +195,20 @@ dpm::Settings Foam::dpmDictionary::readSettings
     readNeighbourList(dict.subOrEmptyDict("neighbourList"), s);
     s.gravity = toArray(g);
     s.externalAcceleration = toArray(dict.getOrDefault<vector>("externalAcceleration", Zero));
+    if (!(deltaT > 0 && deltaT < GREAT))
+    {
+        FatalErrorInFunction
+            << "deltaT " << deltaT << " in system/controlDict must be > 0 (the time step DT, s)"
+            << exit(FatalError);
+    }
     s.deltaT = deltaT;
     s.nThreads = dict.getOrDefault<label>("nThreads", 0);
+    if (s.nThreads < 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "nThreads " << s.nThreads << " in " << dict.name()
+            << " must be >= 0 (0: OMP_NUM_THREADS or all cores)" << exit(FatalIOError);
+    }
     return s;
 }
 
@@ -227,7 +246,15 @@ std::map<std::string, double> Foam::dpmDictionary::readCoefficients(const dictio
     std::map<std::string, double> coeffs;
     for (const entry& e : dict)
     {
-        coeffs[e.keyword()] = dict.get<scalar>(e.keyword());
+        const scalar value = dict.get<scalar>(e.keyword());
+        if (!(value >= 0 && value < GREAT))
+        {
+            FatalIOErrorInFunction(dict)
+                << "coefficient " << e.keyword() << " = " << value << " in " << dict.name()
+                << " is outside its range [0, " << GREAT << ") (the drag laws' coefficients are exponents,"
+                << " constants and switch values, none negative)" << exit(FatalIOError);
+        }
+        coeffs[e.keyword()] = value;
     }
     return coeffs;
 }

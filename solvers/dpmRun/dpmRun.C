@@ -19,6 +19,7 @@ Description
 #include "uniformDimensionedFields.H"
 
 #include "dpmDictionary.H"
+#include "stopSignal.H"
 #include "dpm/core/error.hpp"
 #include "dpm/run/particleRun.hpp"
 
@@ -36,11 +37,23 @@ int main(int argc, char *argv[])
     (
         IOobject("dpmProperties", runTime.constant(), runTime, IOobject::MUST_READ, IOobject::NO_WRITE)
     );
+    // gravity must be given (g (0 0 0) for none): a missing file is no silent zero
+    if (!isFile(runTime.path()/runTime.constant()/"g"))
+    {
+        FatalErrorInFunction
+            << "cannot find " << runTime.path()/runTime.constant()/"g" << ": give gravity there"
+            << " (value (0 -9.81 0); or (0 0 0) for none; as tutorials/settlingBed)" << exit(FatalError);
+    }
     uniformDimensionedVectorField g
     (
-        IOobject("g", runTime.constant(), runTime, IOobject::READ_IF_PRESENT, IOobject::NO_WRITE),
-        dimensionedVector(dimAcceleration, Zero)
+        IOobject("g", runTime.constant(), runTime, IOobject::MUST_READ, IOobject::NO_WRITE)
     );
+    if (g.dimensions() != dimAcceleration)
+    {
+        FatalErrorInFunction
+            << g.objectPath() << ": dimensions " << g.dimensions() << ", gravity needs "
+            << dimAcceleration << exit(FatalError);
+    }
 
     const dpm::Settings settings =
         dpmDictionary::readSettings(dpmProperties, g.value(), runTime.deltaTValue());
@@ -48,8 +61,20 @@ int main(int argc, char *argv[])
     const dpm::DiagnosticsSettings diagnostics = dpmDictionary::readDiagnostics(dpmProperties);
     const scalar progressInterval = dpmDictionary::readProgressInterval(dpmProperties);
 
-    const label nSteps =
-        std::llround((runTime.endTime().value() - runTime.startTime().value())/runTime.deltaTValue());
+    const scalar span = runTime.endTime().value() - runTime.startTime().value();
+    if (span < -0.5*runTime.deltaTValue())
+    {
+        FatalErrorInFunction
+            << "endTime " << runTime.endTime().value() << " in system/controlDict is before startTime "
+            << runTime.startTime().value() << ": set endTime > startTime" << exit(FatalError);
+    }
+    const label nSteps = std::llround(span/runTime.deltaTValue());
+    if (nSteps == 0)
+    {
+        Info<< "Nothing to do: endTime = startTime = " << runTime.startTime().value()
+            << " in system/controlDict. No output was touched." << nl << "End" << nl << endl;
+        return 0;
+    }
 
     try
     {
@@ -58,9 +83,11 @@ int main(int argc, char *argv[])
         const dpm::RunStart start = dpm::runStart(*run);
         Info<< "Particles: " << label(run->nParticles()) << ", steps: " << nSteps << nl << endl;
 
+        // SIGTERM/SIGINT: finish the step, write the summary marked "stopped": "signal"
+        stopSignal::install();
         clockTime clock;
         scalar lastReport = 0;
-        for (label k = 0; k < nSteps; ++k)
+        for (label k = 0; k < nSteps && !stopSignal::received(); ++k)
         {
             run->step();
             const scalar wall = clock.elapsedTime();
@@ -76,7 +103,16 @@ int main(int argc, char *argv[])
         const fileName dir(runTime.globalPath()/"postProcessing");
         mkDir(dir);
         run->writeParticles();
-        dpm::runSummary(*run, start, clock.elapsedTime()).write(dir/"summary.json");
+        dpm::Summary summary = dpm::runSummary(*run, start, clock.elapsedTime());
+        const int sig = stopSignal::received();
+        if (sig) summary.add("stopped", std::string("signal"));
+        summary.write(dir/"summary.json");
+        if (sig)
+        {
+            Info<< nl << "Stopped by " << stopSignal::name(sig) << " at t = " << run->time()
+                << " s (dpmRun has no restart); wrote " << (dir/"summary.json") << nl << endl;
+            return 128 + sig;
+        }
         Info<< nl << "Collisions: " << label(run->stats().collisions())
             << ", dissipated energy: " << run->stats().dissipation.total() << " J" << nl
             << "Wrote " << (dir/"summary.json") << nl << "End" << nl << endl;

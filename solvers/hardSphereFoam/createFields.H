@@ -14,12 +14,19 @@ volScalarField p
     IOobject("p", runTime.timeName(), mesh, IOobject::MUST_READ, IOobject::AUTO_WRITE),
     mesh
 );
+restartPoint::checkDimensions(U, dimVelocity, "the interstitial gas velocity (m/s)");
+restartPoint::checkDimensions(p, dimPressure, "the pressure relative to the operating pressure (Pa)");
 
+// A restart reads phi, alpha and alphaPhi of its time directory (restartPoint::createTime
+// made sure they are there); a new run computes them
+const IOobject::readOption restartRead =
+    restartPoint::isRestart(runTime) ? IOobject::MUST_READ : IOobject::READ_IF_PRESENT;
 surfaceScalarField phi
 (
-    IOobject("phi", runTime.timeName(), mesh, IOobject::READ_IF_PRESENT, IOobject::AUTO_WRITE),
+    IOobject("phi", runTime.timeName(), mesh, restartRead, IOobject::AUTO_WRITE),
     fvc::flux(U)
 );
+restartPoint::checkDimensions(phi, dimVolume/dimTime, "the gas volume flux (m3/s)");
 
 label pRefCell = 0;
 scalar pRefValue = 0.0;
@@ -55,7 +62,7 @@ rhoGas.oldTime();
 // Read on a restart: the first step's d(alpha)/dt needs the void fraction the last step used
 volScalarField alpha
 (
-    IOobject("alpha", runTime.timeName(), mesh, IOobject::READ_IF_PRESENT, IOobject::AUTO_WRITE),
+    IOobject("alpha", runTime.timeName(), mesh, restartRead, IOobject::AUTO_WRITE),
     mesh,
     dimensionedScalar("one", dimless, 1.0),
     zeroGradientFvPatchScalarField::typeName
@@ -69,9 +76,11 @@ surfaceScalarField alphaf("alphaf", fvc::interpolate(alpha));
 // Superficial flux; read on a restart (the face form's particles see the last one)
 surfaceScalarField alphaPhi
 (
-    IOobject("alphaPhi", runTime.timeName(), mesh, IOobject::READ_IF_PRESENT, IOobject::AUTO_WRITE),
+    IOobject("alphaPhi", runTime.timeName(), mesh, restartRead, IOobject::AUTO_WRITE),
     alphaf*phi
 );
+restartPoint::checkDimensions(alpha, dimless, "the gas void fraction");
+restartPoint::checkDimensions(alphaPhi, dimVolume/dimTime, "the superficial gas flux (m3/s)");
 
 // Drag per unit volume, sum over particles of Vp beta/(1 - eps) (eq. 2.34):
 // implicit coefficient K and explicit part K Up, both divided by rho below.
@@ -112,3 +121,7 @@ gasFields exchange{U, p, phi, alpha, alphaf, alphaPhi, dragK, dragKUp, dragKf, d
 alpha.oldTime();
 U.oldTime();
 phi.oldTime();
+
+// Every setting, file and field has been checked: only now the series are opened (a
+// restart cuts them at its time), so that a refused run leaves earlier output intact
+particles.startOutput();

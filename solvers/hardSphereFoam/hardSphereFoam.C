@@ -20,6 +20,8 @@ Description
 #include "fvCFD.H"
 #include "pimpleControl.H"
 #include "dpmCoupling.H"
+#include "restartPoint.H"
+#include "stopSignal.H"
 
 int main(int argc, char *argv[])
 {
@@ -30,11 +32,16 @@ int main(int argc, char *argv[])
     argList::noParallel();
 
     #include "setRootCaseLists.H"
-    #include "createTime.H"
+    // createTime.H, but never from an incomplete time directory (restartPoint.H)
+    autoPtr<Time> runTimePtr(restartPoint::createTime(args));
+    Time& runTime = runTimePtr();
+    if (!restartPoint::anythingToDo(runTime)) return 0;
     #include "createMesh.H"
     #include "createControl.H"
     #include "createFields.H"
 
+    // SIGTERM/SIGINT: finish the step, write a restart point and the summary, exit non-zero
+    stopSignal::install();
     Info<< "\nStarting time loop\n" << endl;
 
     while (runTime.run())
@@ -77,9 +84,28 @@ int main(int argc, char *argv[])
         runTime.write();
         particles.write();
         runTime.printExecutionTime(Info);
+
+        if (stopSignal::received())
+        {
+            if (!runTime.writeTime())
+            {
+                // this time as a restart point: particle fields, gas fields, the state last
+                particles.prepareWrite();
+                runTime.writeNow();
+                particles.saveRestartPoint();
+            }
+            break;
+        }
     }
 
-    particles.writeSummary();
+    const int sig = stopSignal::received();
+    particles.writeSummary(sig ? "signal" : "");
+    if (sig)
+    {
+        Info<< "Stopped by " << stopSignal::name(sig) << " at t = " << runTime.timeName()
+            << " s: wrote the restart point " << runTime.timePath() << " and the summary" << nl << endl;
+        return 128 + sig;
+    }
 
     Info<< "End\n" << endl;
 

@@ -13,7 +13,7 @@ namespace dpm {
 
 template<int D>
 Diagnostics<D>::Diagnostics(const DiagnosticsSettings& s, const Simulation<D>& sim,
-                            const FluidGrid<D>* grid, const std::string& dir, double restartTime)
+                            const FluidGrid<D>* grid, const std::string& dir)
 :
     s_(s), sim_(sim), dir_(dir)
 {
@@ -21,21 +21,12 @@ Diagnostics<D>::Diagnostics(const DiagnosticsSettings& s, const Simulation<D>& s
     if (!s_.any()) return;
     if (!grid && (!s_.probes.empty() || !s_.tracers.empty()))
         throw Error("diagnostics: probes and tracers need the gas void fraction (hardSphereFoam)");
-    std::filesystem::create_directories(dir_);
     grid_ = grid ? *grid : cellsForMeasures();
     nextSample_ = lastSampleTime_ = sim.time();
     lastParticleCollisions_ = sim.stats().particleCollisions;
-    if (s_.energyBudget)
-    {
-        budget_ = std::make_unique<EnergyBudget<D>>(sim);
-        energyFile_ = openTimeSeries(dir_ + "/energyBudget.dat", EnergyBudget<D>::columns(), restartTime);
-    }
+    if (s_.energyBudget) budget_ = std::make_unique<EnergyBudget<D>>(sim);
     if (s_.flowStructure)
     {
-        flowFile_ = openTimeSeries(dir_ + "/flowStructure.dat",
-                                   {"time", "theta", "Econv", "Egran", "massCentre", "froudeTheta",
-                                    "froudeDissipation", "solidsFractionFluctuation", "collisionFrequency"},
-                                   restartTime);
         startFlow_ = flowStructure(cellMotion(grid_, sim.particles()), sim.particles(), D - 1, grid_.lo[D - 1],
                                    std::abs(sim.settings().gravity[D - 1]));
         startRotational_ = sim.energies().rotational;
@@ -43,9 +34,25 @@ Diagnostics<D>::Diagnostics(const DiagnosticsSettings& s, const Simulation<D>& s
         startDissipation_ = sim.stats().dissipation.total();
     }
     if (!s_.probes.empty())
-        probes_ = std::make_unique<VoidFractionProbes<D>>(grid_, s_.probes, s_.histogramBins, dir_, restartTime);
+        probes_ = std::make_unique<VoidFractionProbes<D>>(grid_, s_.probes, s_.histogramBins, dir_);
     if (!s_.tracers.empty())
-        tracers_ = std::make_unique<Tracers<D>>(grid_, sim.particles(), s_.tracers, dir_, restartTime);
+        tracers_ = std::make_unique<Tracers<D>>(grid_, sim.particles(), s_.tracers, dir_);
+}
+
+template<int D>
+void Diagnostics<D>::openOutput(double restartTime)
+{
+    if (!s_.any()) return;
+    std::filesystem::create_directories(dir_);
+    if (s_.energyBudget)
+        energyFile_ = openTimeSeries(dir_ + "/energyBudget.dat", EnergyBudget<D>::columns(), restartTime);
+    if (s_.flowStructure)
+        flowFile_ = openTimeSeries(dir_ + "/flowStructure.dat",
+                                   {"time", "theta", "Econv", "Egran", "massCentre", "froudeTheta",
+                                    "froudeDissipation", "solidsFractionFluctuation", "collisionFrequency"},
+                                   restartTime);
+    if (probes_) probes_->open(restartTime);
+    if (tracers_) tracers_->open(restartTime);
     if (s_.particleOutput)
         series_ = std::make_unique<ParticleSeries>(dir_ + "/particles", restartTime >= 0,
                                                    restartTime >= 0 ? restartTime : 0.0);

@@ -11,12 +11,11 @@ namespace dpm {
 
 template<int D>
 VoidFractionProbes<D>::VoidFractionProbes(const FluidGrid<D>& grid, const std::vector<std::array<double, 3>>& points,
-                                          int bins, const std::string& dir, double restartTime)
+                                          int bins, const std::string& dir)
 :
     bins_(bins), dir_(dir)
 {
     if (bins < 2) throw Error("diagnostics: histogramBins must be at least 2");
-    std::vector<std::string> columns{"time"};
     for (std::size_t k = 0; k < points.size(); ++k)
     {
         std::array<double, D> x{};
@@ -29,12 +28,19 @@ VoidFractionProbes<D>::VoidFractionProbes(const FluidGrid<D>& grid, const std::v
                         + ") is outside the mesh");
         }
         cells_.push_back(c);
-        columns.push_back("probe" + std::to_string(k));
     }
     counts_.assign(cells_.size()*bins_, 0.0);
     sum_.assign(cells_.size(), 0.0);
     sum2_.assign(cells_.size(), 0.0);
-    if (!cells_.empty()) file_ = openTimeSeries(dir_ + "/voidFractionProbes.dat", columns, restartTime);
+}
+
+template<int D>
+void VoidFractionProbes<D>::open(double restartTime)
+{
+    if (cells_.empty()) return;
+    std::vector<std::string> columns{"time"};
+    for (std::size_t k = 0; k < cells_.size(); ++k) columns.push_back("probe" + std::to_string(k));
+    file_ = openTimeSeries(dir_ + "/voidFractionProbes.dat", columns, restartTime);
 }
 
 template<int D>

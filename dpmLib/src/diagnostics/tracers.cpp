@@ -11,9 +11,9 @@ namespace dpm {
 
 template<int D>
 Tracers<D>::Tracers(const FluidGrid<D>& grid, const ParticleStore<D>& p, const std::vector<long long>& ids,
-                    const std::string& dir, double restartTime)
+                    const std::string& dir)
 :
-    grid_(grid), ids_(ids)
+    grid_(grid), ids_(ids), dir_(dir)
 {
     for (long long id : ids)
     {
@@ -24,12 +24,17 @@ Tracers<D>::Tracers(const FluidGrid<D>& grid, const ParticleStore<D>& p, const s
                         + std::to_string(p.size() - 1) + ")");
         index_.push_back(i);
     }
-    if (ids.empty()) return;
+}
+
+template<int D>
+void Tracers<D>::open(double restartTime)
+{
+    if (ids_.empty()) return;
     std::vector<std::string> columns{"time", "id"};
     for (const char* q : {"x", "v", "a"})
         for (int d = 0; d < D; ++d) columns.push_back(std::string(q) + "xyz"[d]);
     columns.push_back("voidFraction");
-    file_ = openTimeSeries(dir + "/tracers.dat", columns, restartTime);
+    file_ = openTimeSeries(dir_ + "/tracers.dat", columns, restartTime);
 }
 
 template<int D>

@@ -179,7 +179,8 @@ ParticleSeries::ParticleSeries(const std::filesystem::path& dir, bool append, do
         throw Error("cannot create the particle output directory " + dir_.string()
                     + (ec ? ": " + ec.message() : ""));
     if (append && fs::exists(dir_/indexName)) readIndex();
-    while (!entries_.empty() && entries_.back().time > keepUpTo) entries_.pop_back();
+    // the particle clock (start + steps x DT) may lie a rounding above the directory time
+    while (!entries_.empty() && entries_.back().time > keepUpTo*(1 + 1e-12) + 1e-300) entries_.pop_back();
 }
 
 std::string ParticleSeries::snapshotName(std::size_t k)

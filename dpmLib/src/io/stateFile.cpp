@@ -49,6 +49,7 @@ StateWriter::StateWriter(std::string path) : path_(std::move(path)), file_(std::
     QuietHdf5 quiet;
     file_->id = H5Fcreate((path_ + ".tmp").c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
     if (file_->id < 0) throw Error("cannot create state file " + path_ + ".tmp" + hdf5Reason());
+    putInts("format.version", {stateFormatVersion});
 }
 
 StateWriter::~StateWriter()
@@ -83,6 +84,16 @@ StateReader::StateReader(std::string path) : path_(std::move(path)), file_(std::
     QuietHdf5 quiet;
     file_->id = H5Fopen(path_.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
     if (file_->id < 0) throw Error("cannot open state file " + path_ + hdf5Reason());
+    if (has("format.version"))
+    {
+        const std::vector<std::int64_t> v = ints("format.version");
+        if (v.size() != 1) throw Error("state file " + path_ + ": format.version is not a single value");
+        version_ = v[0];
+    }
+    if (version_ > stateFormatVersion)
+        throw Error("state file " + path_ + " has format version " + std::to_string(version_)
+                    + "; this build reads versions 0 to " + std::to_string(stateFormatVersion)
+                    + " (written by a newer hardSphereFoam)");
 }
 
 StateReader::~StateReader() { if (file_->id >= 0) H5Fclose(file_->id); }

@@ -3,6 +3,7 @@
 #include "dpm/engine/collision.hpp"
 #include "dpm/core/box.hpp"
 #include "dpm/core/error.hpp"
+#include "dpm/core/geometry.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -182,6 +183,10 @@ void Simulation<D>::restore(const StateSource& r, const std::string& prefix)
 {
     if (!r.has(prefix + "model." + model_->type()))
         throw Error("state file " + r.path() + " was not saved by particleModel " + model_->type());
+    // a state of the other dimension: 2-D has r0, r1; 3-D also r2
+    if (D == 2 ? r.has(prefix + "r2") : !r.has(prefix + "r2") && r.has(prefix + "r1"))
+        throw Error("state file " + r.path() + " was saved by a " + (D == 2 ? "3" : "2")
+                    + "-D case; this case has dimension " + std::to_string(D));
     ParticleStore<D> p;
     p.radius = r.get(prefix + "radius");
     for (int d = 0; d < D; ++d)
@@ -195,6 +200,7 @@ void Simulation<D>::restore(const StateSource& r, const std::string& prefix)
     p.t = r.get(prefix + "t");
     p.id = r.ints(prefix + "id");
     for (std::int64_t s : r.ints(prefix + "species")) p.species.push_back(static_cast<int>(s));
+    checkSpecies(p, r.path());
     p.rotating = singleInt(r, prefix + "rotating") != 0;
     for (std::size_t k = 0; k < p.omega.size(); ++k)
         p.omega[k] = p.rotating ? r.get(prefix + "omega" + std::to_string(k)) : std::vector<double>{};
@@ -217,6 +223,36 @@ void Simulation<D>::restore(const StateSource& r, const std::string& prefix)
     externalWork_ = r.scalar(prefix + "externalWork");
     forceTotals_ = totals;
     model_->restore(r, prefix + "model.", time_);
+}
+
+//- Every restored particle belongs to a species of the case, with its diameter and density
+//  (changed collision coefficients or gas settings are allowed; other particles are not).
+template<int D>
+void Simulation<D>::checkSpecies(const ParticleStore<D>& p, const std::string& path) const
+{
+    const std::size_t n = p.radius.size();
+    if (p.species.size() != n || p.mass.size() != n || p.id.size() != n)
+        throw Error("state file " + path + ": radius, mass, id and species hold different numbers of particles");
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const int k = p.species[i];
+        if (k < 0 || k >= static_cast<int>(s_.species.size()))
+            throw Error("state file " + path + ": particle " + std::to_string(p.id[i]) + " is of species "
+                        + std::to_string(k) + "; the case has " + std::to_string(s_.species.size())
+                        + " (species in constant/dpmProperties)");
+        const Species& sp = s_.species[k];
+        const double m = sp.density*sphereVolumeOfRadius(sp.radius);
+        if (std::abs(p.radius[i] - sp.radius) > 1e-12*sp.radius || std::abs(p.mass[i] - m) > 1e-12*m)
+        {
+            std::ostringstream os;
+            os.precision(10);
+            os << "state file " << path << ": particle " << p.id[i] << " has diameter " << 2*p.radius[i]
+               << " m and mass " << p.mass[i] << " kg; species " << sp.name << " of constant/dpmProperties "
+               << 2*sp.radius << " m and " << m << " kg (diameter " << 2*sp.radius << ", density "
+               << sp.density << "): the state belongs to another case";
+            throw Error(os.str());
+        }
+    }
 }
 
 template class Simulation<2>;

@@ -24,6 +24,7 @@ public:
     void startDiagnostics(const DiagnosticsSettings& s, const std::string& dir) override
     {
         diagnostics_ = std::make_unique<Diagnostics<D>>(s, sim_, nullptr, dir);
+        diagnostics_->openOutput();
     }
     void writeParticles() override { if (diagnostics_) diagnostics_->writeParticles(); }
     void addDiagnostics(Summary& s) const override { if (diagnostics_) diagnostics_->addTo(s); }

@@ -12,12 +12,17 @@ template<int D>
 bedMonitor<D>::bedMonitor(particlePhase<D>& phase, voidFractionExchange<D>& voidFraction,
                           const inletVelocity& inlet, double restartTime)
 :
-    phase_(phase), voidFraction_(voidFraction), inlet_(inlet)
+    phase_(phase), voidFraction_(voidFraction), inlet_(inlet), restartTime_(restartTime)
+{}
+
+
+template<int D>
+void bedMonitor<D>::openSeries()
 {
     file_ = dpm::openTimeSeries
     (
-        phase.mesh().time().globalPath()/"postProcessing"/"bedPressureDrop.dat",
-        {"time", "pressureDrop", "runningMean", "runningStd", "superficialVelocity", "ergunFixedBed"}, restartTime
+        phase_.mesh().time().globalPath()/"postProcessing"/"bedPressureDrop.dat",
+        {"time", "pressureDrop", "runningMean", "runningStd", "superficialVelocity", "ergunFixedBed"}, restartTime_
     );
 }
 

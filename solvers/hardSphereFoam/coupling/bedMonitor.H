@@ -21,6 +21,10 @@ public:
     bedMonitor(particlePhase<D>& phase, voidFractionExchange<D>& voidFraction, const inletVelocity& inlet,
                double restartTime);
 
+    //- Opens postProcessing/bedPressureDrop.dat (cut at the restart time), once every
+    //  check of the run has passed.
+    void openSeries();
+
     //- Height twice the mass centre (eq. 3.8; a uniform bed from the floor to H has its
     //  centre at H/2, and a rough top does not bias it), void fraction of the bed as a
     //  whole (particle volume over bed volume; in 2-D with eq. 2.48 the transform of its
@@ -53,6 +57,7 @@ private:
     long nDp_ = 0;
     double bedVoidFraction_ = -1, uMfBed_ = 0, bedHeight_ = 0, uMfLayered_ = 0;
     std::vector<double> bedCellVoidFraction_;
+    const double restartTime_;
     std::ofstream file_;
 };
 

@@ -3,6 +3,8 @@
 #include "dpmDictionary.H"
 #include "meshGrid.H"
 #include "Switch.H"
+#include "emptyPolyPatch.H"
+#include "wallPolyPatch.H"
 
 #include "dpm/core/error.hpp"
 
@@ -12,11 +14,39 @@ namespace Foam
 namespace
 {
 
+//- A scalar keyword with a default that must lie in [lo, hi].
+scalar inRange(const dictionary& dict, const word& key, scalar deflt, scalar lo, scalar hi)
+{
+    const scalar value = dict.getOrDefault<scalar>(key, deflt);
+    if (!(value >= lo && value <= hi))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Keyword " << key << " = " << value << " in " << dict.name()
+            << " is outside its range [" << lo << ", " << hi << "]" << exit(FatalIOError);
+    }
+    return value;
+}
+
+//- A patch gas flows through: not a wall or an empty (2-D) patch.
+label flowPatch(const fvMesh& mesh, const dictionary& dict, const char* what)
+{
+    const label id = patchIndex(mesh, dict, "patch");
+    const polyPatch& pp = mesh.boundaryMesh()[id];
+    if (isA<wallPolyPatch>(pp) || isA<emptyPolyPatch>(pp) || pp.size() == 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "patch " << pp.name() << " in " << dict.name() << " is of type " << pp.type()
+            << (pp.size() == 0 ? " with no faces" : "") << ": " << what << " needs a patch of type patch"
+            << " (constant/polyMesh/boundary)" << exit(FatalIOError);
+    }
+    return id;
+}
+
 inflowSettings readInflow(const dictionary& in, const fvMesh& mesh)
 {
     dpmDictionary::checkKeywords(in, {"patch", "superficialVelocity", "uMfMultiple", "fixedVoidFraction"});
     inflowSettings f;
-    f.patch = patchIndex(mesh, in, "patch");
+    f.patch = flowPatch(mesh, in, "an inflow");
     if (in.found("superficialVelocity") == in.found("uMfMultiple"))
     {
         FatalIOErrorInFunction(in)
@@ -26,6 +56,21 @@ inflowSettings readInflow(const dictionary& in, const fvMesh& mesh)
     f.uMfMultiple = in.found("uMfMultiple");
     const word key = f.uMfMultiple ? "uMfMultiple" : "superficialVelocity";
     f.superficial.reset(Function1<scalar>::New(key, in).ptr());
+    // the inflow must not turn negative over the run (sampled at every DT, up to 10^5 points)
+    const Time& time = mesh.time();
+    const scalar t0 = time.startTime().value(), t1 = time.endTime().value();
+    const label n = min(max(label((t1 - t0)/time.deltaTValue()), 1), 100000);
+    for (label k = 0; k <= n; ++k)
+    {
+        const scalar t = t0 + (t1 - t0)*k/n, value = f.superficial->value(t);
+        if (!(value >= 0 && value < GREAT))
+        {
+            FatalIOErrorInFunction(in)
+                << key << " in " << in.name() << " is " << value << " at t = " << t
+                << " s: it must lie in [0, " << GREAT << ") over the run (" << t0 << " to " << t1 << " s)"
+                << exit(FatalIOError);
+        }
+    }
     f.fixedEps = in.getOrDefault<scalar>("fixedVoidFraction", -1);
     if (f.fixedEps > 1)
     {
@@ -56,7 +101,7 @@ couplingSettings couplingSettings::read(const dictionary& dict, const fvMesh& me
             << exit(FatalIOError);
     }
     c.virtualDepthVoidFraction = vf2D == "virtualDepth";
-    c.statisticsStartTime = dict.getOrDefault<scalar>("statisticsStartTime", c.statisticsStartTime);
+    c.statisticsStartTime = inRange(dict, "statisticsStartTime", c.statisticsStartTime, 0, GREAT);
     c.frozenParticles = dict.getOrDefault<Switch>("frozenParticles", false);
     try
     {
@@ -66,15 +111,15 @@ couplingSettings couplingSettings::read(const dictionary& dict, const fvMesh& me
     {
         FatalIOErrorInFunction(dict) << e.what() << " (dragModel in " << dict.name() << ")" << exit(FatalIOError);
     }
-    c.minVoidFraction = dict.getOrDefault<scalar>("minVoidFraction", c.minVoidFraction);
-    c.maxVoidFractionForDrag = dict.getOrDefault<scalar>("maxVoidFractionForDrag", c.maxVoidFractionForDrag);
+    c.minVoidFraction = inRange(dict, "minVoidFraction", c.minVoidFraction, 0, 1);
+    c.maxVoidFractionForDrag = inRange(dict, "maxVoidFractionForDrag", c.maxVoidFractionForDrag, SMALL, 1);
     c.minimumFluidizationVoidFraction =
-        dict.getOrDefault<scalar>("minimumFluidizationVoidFraction", c.minimumFluidizationVoidFraction);
+        inRange(dict, "minimumFluidizationVoidFraction", c.minimumFluidizationVoidFraction, SMALL, 1 - SMALL);
     if (dict.found("outlet"))
     {
         const dictionary& out = dict.subDict("outlet");
         dpmDictionary::checkKeywords(out, {"patch"});
-        c.outletPatch = patchIndex(mesh, out, "patch");
+        c.outletPatch = flowPatch(mesh, out, "the outlet");
     }
     if (dict.found("inlet"))                          // else a closed box
     {

@@ -6,13 +6,14 @@ namespace Foam
 {
 
 template<int D>
-void dpmCouplingOf<D>::writeSummary() const
+void dpmCouplingOf<D>::writeSummary(const std::string& stopped) const
 {
     const auto& sim = phase_.sim();
     const auto& st = sim.stats();
     const double wall = clock_.elapsedTime();
     const double simulated = sim.time() - start_.startTime;
     dpm::Summary s;
+    if (!stopped.empty()) s.add("stopped", stopped);         // before endTime: how
     s.add("nParticles", static_cast<long long>(sim.particles().size()));
     s.add("particleModel", sim.model().type());
     s.add("simulatedTime", simulated);
@@ -77,6 +78,7 @@ void dpmCouplingOf<D>::writeSummary() const
         s.add(std::string("domainMin") + axis[d], grid.lo[d]);
         s.add(std::string("domainMax") + axis[d], grid.hi[d]);
     }
+    if (outletAxis_ >= 0) s.add("maxParticlesAtOutlet", maxAtOutlet_);
     diagnostics_->addTo(s);
     s.write(mesh_.time().globalPath()/"postProcessing"/"summary.json");
     writeVoidFractionProfile();
@@ -100,7 +102,7 @@ void dpmCouplingOf<D>::writeVoidFractionProfile() const
 }
 
 
-template void dpmCouplingOf<2>::writeSummary() const;
-template void dpmCouplingOf<3>::writeSummary() const;
+template void dpmCouplingOf<2>::writeSummary(const std::string&) const;
+template void dpmCouplingOf<3>::writeSummary(const std::string&) const;
 
 } // End namespace Foam

@@ -61,11 +61,23 @@ public:
     //- Forces of eq. 2.34 from the new gas fields, then the particle step of DT.
     virtual void evolve(const gasFields& f) = 0;
 
+    //- Opens the .dat series and the particle series (a restart cuts them at its time),
+    //  once every setting, file and field has been checked.
+    virtual void startOutput() = 0;
+
     //- Series rows, progress, and at write times the restart state.
     virtual void write() = 0;
 
-    //- postProcessing/summary.json and voidFractionProfile.dat.
-    virtual void writeSummary() const = 0;
+    //- Before runTime.writeNow() at a time that is not a write time (a stop on a signal):
+    //  the particle fields and the particle snapshot of this time.
+    virtual void prepareWrite() = 0;
+
+    //- After runTime.writeNow(): <time>/uniform/dpmState.h5, written last.
+    virtual void saveRestartPoint() const = 0;
+
+    //- postProcessing/summary.json and voidFractionProfile.dat; `stopped` (e.g. "signal")
+    //  is written as the key "stopped" when not empty.
+    virtual void writeSummary(const std::string& stopped = "") const = 0;
 
     //- Whether the run continues from <startTime>/uniform/dpmState.h5 (an exact restart).
     virtual bool restarted() const = 0;

@@ -52,7 +52,7 @@ dpmCouplingOf<D>::dpmCouplingOf
     {
         diagnostics_ = std::make_unique<dpm::Diagnostics<D>>
         (
-            ds, phase_.sim(), &phase_.grid(), mesh_.time().globalPath()/"postProcessing", restartTime_
+            ds, phase_.sim(), &phase_.grid(), mesh_.time().globalPath()/"postProcessing"
         );
     }
     catch (const dpm::Error& e)
@@ -68,6 +68,33 @@ dpmCouplingOf<D>::dpmCouplingOf
         << ", inlet superficial velocity " << inlet_.superficial(phase_.now()) << " m/s" << nl
         << "Buoyant weight per area: " << phase_.buoyantWeightPerArea() << " Pa" << endl;
     if (restarted()) restoreState();
+    locateOutlet();
+}
+
+
+template<int D>
+void dpmCouplingOf<D>::startOutput()
+{
+    try
+    {
+        bed_.openSeries();
+        momentum_->openSeries();
+        forces_.openSeries();
+        diagnostics_->openOutput(restartTime_);
+    }
+    catch (const dpm::Error& e)
+    {
+        couplingFatal(e.what());
+    }
+}
+
+
+template<int D>
+void dpmCouplingOf<D>::prepareWrite()
+{
+    fields_.update(voidFraction_.eps());
+    try { diagnostics_->writeParticles(); }
+    catch (const dpm::Error& e) { couplingFatal(e.what()); }
 }
 
 
@@ -92,12 +119,7 @@ void dpmCouplingOf<D>::evolve(const gasFields& f)
     }
     diagnostics_->sample(&voidFraction_.eps());
     if (forces_.statisticsStarted() && rowDue_) fields_.accumulate(voidFraction_.eps(), f.U, f.p);
-    if (mesh_.time().writeTime())
-    {
-        fields_.update(voidFraction_.eps());
-        try { diagnostics_->writeParticles(); }
-        catch (const dpm::Error& e) { couplingFatal(e.what()); }
-    }
+    if (mesh_.time().writeTime()) prepareWrite();
 }
 
 
@@ -106,6 +128,7 @@ void dpmCouplingOf<D>::stepParticles()
 {
     auto& sim = phase_.sim();
     const auto before = sim.stats().collisions();
+    const auto t0 = std::chrono::steady_clock::now();
     try
     {
         if (coupling_.frozenParticles) sim.hold(); else sim.step();
@@ -116,6 +139,8 @@ void dpmCouplingOf<D>::stepParticles()
     }
     Info<< "Particles: " << label(sim.stats().collisions() - before) << " collisions this step, "
         << label(sim.stats().collisions()) << " in all" << endl;
+    checkStall(sim.stats().collisions() - before,
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
 }
 
 
@@ -161,7 +186,7 @@ void dpmCouplingOf<D>::writeProgress()
     lastProgress_ = wall;
     const double done = t - start_.startTime;
     Info<< "Progress: t = " << t << " s, wall " << wall << " s, left ~ "
-        << (done > 0 ? wall/done*(end - t) : 0.0) << " s, collisions/s "
+        << (done > 0 ? std::max(wall/done*(end - t), 0.0) : 0.0) << " s, collisions/s "
         << (wall > 0 ? phase_.sim().stats().collisions()/wall : 0.0) << endl;
 }
 

@@ -32,8 +32,11 @@ public:
     void dragCoefficients(gasFields& f) override { momentum_->coefficients(f); }
     void setInletVelocity(const volScalarField& alpha, volVectorField& U) const override { inlet_.set(alpha, U); }
     void evolve(const gasFields& f) override;
+    void startOutput() override;
     void write() override;
-    void writeSummary() const override;
+    void prepareWrite() override;
+    void saveRestartPoint() const override { saveState(); }
+    void writeSummary(const std::string& stopped) const override;
     bool restarted() const override { return restartTime_ >= 0; }
 
 private:
@@ -47,6 +50,10 @@ private:
     void stepParticles();
     //- A warning when particles move more than a cell in one step.
     void checkParticleSpeed() const;
+    //- runGuard.C: the side of the box the outlet patch is on, and warnings when particles
+    //  reach it (a wall for particles) or the collisions per step jump (a stall).
+    void locateOutlet();
+    void checkStall(long long collisions, double wallSeconds);
     void writeProgress();
     void writeVoidFractionProfile() const;
 
@@ -71,6 +78,12 @@ private:
     double rowInterval_ = 0, nextRow_ = -1;
     bool rowDue_ = true;
     const gasFields* last_ = nullptr;       //- the fields of the last evolve (summary)
+    int outletAxis_ = -1;                   //- the outlet's box side: axis, and hi (or lo)
+    bool outletHi_ = true;
+    long long atOutlet_ = 0, maxAtOutlet_ = 0, outletWarned_ = 0;  //- particles touching the outlet: now, at most, at the last warning
+    double collisionsMean_ = 0, wallMean_ = 0;  //- running means per step (stall guard)
+    long steps_ = 0;
+    double lastStallWarning_ = -1;
 };
 
 } // End namespace Foam

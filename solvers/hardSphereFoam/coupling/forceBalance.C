@@ -46,15 +46,20 @@ dpm::MomentumSnapshot getSnapshot(const dpm::StateSource& r, const std::string& 
 template<int D>
 forceBalance<D>::forceBalance(particlePhase<D>& phase, double restartTime)
 :
-    phase_(phase), last_(dpm::momentumSnapshot(phase.sim()))
+    phase_(phase), last_(dpm::momentumSnapshot(phase.sim())), restartTime_(restartTime)
+{}
+
+
+template<int D>
+void forceBalance<D>::openSeries()
 {
     std::vector<std::string> columns{"time"};
-    for (const dpm::ForceRole role : phase.sim().forceRoles()) columns.push_back(dpm::roleName(role));
+    for (const dpm::ForceRole role : phase_.sim().forceRoles()) columns.push_back(dpm::roleName(role));
     for (const char* c : {"floor", "lid", "sideWalls", "momentumRate", "residual", "cellPressureForce", "pressureDropForce"})
         columns.push_back(c);
     file_ = dpm::openTimeSeries
     (
-        phase.mesh().time().globalPath()/"postProcessing"/"particleForceBalance.dat", columns, restartTime
+        phase_.mesh().time().globalPath()/"postProcessing"/"particleForceBalance.dat", columns, restartTime_
     );
 }
 

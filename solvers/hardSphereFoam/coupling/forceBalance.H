@@ -18,6 +18,9 @@ class forceBalance
 {
 public:
     forceBalance(particlePhase<D>& phase, double restartTime);
+    //- Opens postProcessing/particleForceBalance.dat (cut at the restart time), once every
+    //  check of the run has passed.
+    void openSeries();
 
     //- The vertical -sum over cells of (1 - eps) V grad p: the pressure force the particles
     //  would get if their volume were spread as the void fraction spreads it (a column).
@@ -39,6 +42,7 @@ private:
     dpm::MomentumSnapshot last_, statisticsStart_;
     bool started_ = false;
     double cellPressureForce_ = 0;
+    const double restartTime_;
     std::ofstream file_;
 };
 

@@ -29,7 +29,12 @@ momentumExchange<D>::momentumExchange
     particlePhase<D>& phase, const voidFractionExchange<D>& voidFraction, double restartTime
 )
 :
-    phase_(phase), voidFraction_(voidFraction)
+    phase_(phase), voidFraction_(voidFraction), restartTime_(restartTime)
+{}
+
+
+template<int D>
+void momentumExchange<D>::openSeries()
 {
     std::vector<std::string> columns{"time"};
     for (const char* part : {"gasLoss", "particleGain"})
@@ -37,7 +42,7 @@ momentumExchange<D>::momentumExchange
     columns.push_back("relativeDifference");
     file_ = dpm::openTimeSeries
     (
-        phase.mesh().time().globalPath()/"postProcessing"/"momentumExchange.dat", columns, restartTime
+        phase_.mesh().time().globalPath()/"postProcessing"/"momentumExchange.dat", columns, restartTime_
     );
 }
 

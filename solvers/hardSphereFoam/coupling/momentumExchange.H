@@ -28,6 +28,10 @@ public:
                                                  bool faceMomentum, double restartTime);
     virtual ~momentumExchange() = default;
 
+    //- Opens postProcessing/momentumExchange.dat (cut at the restart time), once every
+    //  check of the run has passed.
+    void openSeries();
+
     //- Before the gas solve: the drag coefficients of every particle (eq. 2.34) spread to
     //  the gas as the form's implicit coefficient and explicit part, the face void fraction,
     //  and the superficial flux alphaPhi = alphaf phi.
@@ -67,6 +71,7 @@ protected:
     double maxExchangeError_ = 0;
 
 private:
+    const double restartTime_;
     std::ofstream file_;
 };
 

@@ -3,6 +3,8 @@
 #include "couplingError.H"
 #include "OSspecific.H"
 
+#include <sstream>
+
 #include "dpm/core/error.hpp"
 #include "dpm/io/stateFile.hpp"
 
@@ -39,7 +41,25 @@ void dpmCouplingOf<D>::restoreState()
     try
     {
         const dpm::StateReader r(stateFile());
+        // the state must belong to this directory and case: its particles (until particle
+        // outflow exists the number never changes) and its time
+        const std::size_t saved = r.get("sim.radius").size(), filled = phase_.sim().particles().size();
+        if (saved != filled)
+        {
+            throw dpm::Error("state file " + stateFile() + " holds " + std::to_string(saved)
+                             + " particles, the case " + std::to_string(filled)
+                             + " (initialParticles in constant/dpmProperties): the state belongs to another case");
+        }
         phase_.sim().restore(r);
+        const double saveTime = phase_.sim().time(), dirTime = mesh_.time().value();
+        if (std::abs(saveTime - dirTime) > 0.01*phase_.deltaT())
+        {
+            std::ostringstream os;
+            os.precision(12);
+            os << "state file " << stateFile() << " was saved at t = " << saveTime << " s, not at its"
+               << " directory's time " << dirTime << " s (copied from another time directory?)";
+            throw dpm::Error(os.str());
+        }
         diagnostics_->restore(r);
         momentum_->restore(r);
         bed_.restore(r);

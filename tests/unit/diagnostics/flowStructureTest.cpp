@@ -80,7 +80,8 @@ TEST(Probes, SeriesHistogramAndBadPoint)
 {
     const FluidGrid<2> grid({0, 0}, {0.02, 0.01}, {2, 1});
     const std::string dir = ::testing::TempDir();
-    VoidFractionProbes<2> probes(grid, {{0.015, 0.005, 0}}, 10, dir, -1);
+    VoidFractionProbes<2> probes(grid, {{0.015, 0.005, 0}}, 10, dir);
+    probes.open(-1);
     for (double e : {0.45, 0.85, 0.45, 0.85}) probes.sample(0.1, {0.3, e});
     Summary s;
     probes.finish(s);
@@ -98,7 +99,7 @@ TEST(Probes, SeriesHistogramAndBadPoint)
     double centre = 0, density = 0, total = 0;
     while (h >> centre >> density) total += density*0.1;
     EXPECT_NEAR(total, 1.0, 1e-12);
-    EXPECT_THROW(VoidFractionProbes<2>(grid, {{0.03, 0.005, 0}}, 10, dir, -1), Error);
+    EXPECT_THROW(VoidFractionProbes<2>(grid, {{0.03, 0.005, 0}}, 10, dir), Error);
 }
 
 // Tracers: acceleration from successive velocities; a perfectly linear relation between
@@ -107,7 +108,8 @@ TEST(Tracers, PearsonOfALinearRelationIsOne)
 {
     const FluidGrid<2> grid({0, 0}, {0.02, 0.01}, {2, 1});
     ParticleStore<2> p = handSetParticles();
-    Tracers<2> tracers(grid, p, {2}, ::testing::TempDir(), -1);
+    Tracers<2> tracers(grid, p, {2}, ::testing::TempDir());
+    tracers.open(-1);
     // particle 2 sits in cell 1; its vertical velocity gains 0.1 (0.2, 0.3) m/s per 0.01 s
     // while cell 1's void fraction is 0.5 (0.6, 0.7): acceleration 10, 20, 30 m/s^2
     const double eps[] = {0.4, 0.5, 0.6, 0.7};
@@ -119,5 +121,5 @@ TEST(Tracers, PearsonOfALinearRelationIsOne)
         tracers.sample(0.01*k, p, {0.3, eps[k]});
     }
     EXPECT_NEAR(tracers.pearson(), 1.0, 1e-12);
-    EXPECT_THROW(Tracers<2>(grid, p, {99}, ::testing::TempDir(), -1), Error);
+    EXPECT_THROW(Tracers<2>(grid, p, {99}, ::testing::TempDir()), Error);
 }

@@ -35,10 +35,14 @@ class Diagnostics
 {
 public:
     //- `grid` (may be null for runs without gas) defines the cells of the flow-structure
-    //  measures; `dir` is the postProcessing directory (created). A restart passes the
-    //  restart time (the files keep their rows up to it), then calls restore().
+    //  measures; `dir` is the postProcessing directory. Checks the settings (probes,
+    //  tracers) and opens nothing: a refused run leaves earlier output as it was.
     Diagnostics(const DiagnosticsSettings& s, const Simulation<D>& sim, const FluidGrid<D>* grid,
-                const std::string& dir, double restartTime = -1);
+                const std::string& dir);
+    //- Creates `dir` and opens the series, once every check has passed. A restart calls
+    //  restore() first and passes the restart time (the files keep their rows up to it);
+    //  a new run (restartTime < 0) writes its first rows.
+    void openOutput(double restartTime = -1);
 
     //- After every step; `voidFraction` per cell (may be null).
     void sample(const std::vector<double>* voidFraction);

@@ -16,9 +16,11 @@ template<int D>
 class VoidFractionProbes
 {
 public:
-    //- Throws dpm::Error for a probe outside the grid or fewer than two bins.
+    //- Throws dpm::Error for a probe outside the grid or fewer than two bins; opens nothing.
     VoidFractionProbes(const FluidGrid<D>& grid, const std::vector<std::array<double, 3>>& points,
-                       int bins, const std::string& dir, double restartTime);
+                       int bins, const std::string& dir);
+    //- Opens voidFractionProbes.dat (a restart keeps its rows up to restartTime).
+    void open(double restartTime);
     void sample(double time, const std::vector<double>& voidFraction);
     //- voidFractionHistograms.dat (probability density per probe over [0, 1]) and the
     //  probes' mean and standard deviation in the summary.

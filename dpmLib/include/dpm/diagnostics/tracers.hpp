@@ -17,9 +17,11 @@ template<int D>
 class Tracers
 {
 public:
-    //- Throws dpm::Error naming an id no particle has.
+    //- Throws dpm::Error naming an id no particle has; opens nothing.
     Tracers(const FluidGrid<D>& grid, const ParticleStore<D>& p, const std::vector<long long>& ids,
-            const std::string& dir, double restartTime);
+            const std::string& dir);
+    //- Opens tracers.dat (a restart keeps its rows up to restartTime).
+    void open(double restartTime);
     void sample(double time, const ParticleStore<D>& p, const std::vector<double>& voidFraction);
     //- tracerPearsonAccelerationVoidFraction (and the number of samples) in the summary.
     void finish(Summary& s) const;
@@ -33,6 +35,7 @@ private:
     const FluidGrid<D>& grid_;
     std::vector<std::size_t> index_;
     std::vector<long long> ids_;
+    std::string dir_;
     std::ofstream file_;
     std::vector<double> lastV_;           // [tracer*D + d]
     double lastTime_ = -1;

@@ -9,9 +9,14 @@
 
 namespace dpm {
 
+//- The format of the state files written now, saved as the entry format.version. 0: the
+//  files written before the entry existed (they load as before); a file of a later
+//  version than this build reads is refused by name.
+constexpr std::int64_t stateFormatVersion = 1;
+
 //- Collects named arrays and writes them (bit-exact, little-endian IEEE doubles and
 //  int64) to `path` + ".tmp", renamed to `path` on commit(): a restart file is never
-//  half-written.
+//  half-written. Writes format.version (stateFormatVersion) first.
 class StateWriter final : public StateSink
 {
 public:
@@ -42,11 +47,14 @@ public:
     std::vector<double> get(const std::string& name) const override;
     std::vector<std::int64_t> ints(const std::string& name) const override;
     const std::string& path() const override { return path_; }
+    //- format.version of the file (0 for files written before it existed).
+    std::int64_t formatVersion() const { return version_; }
 
 private:
     struct File;
     std::string path_;
     std::unique_ptr<File> file_;
+    std::int64_t version_ = 0;
 };
 
 } // namespace dpm

@@ -57,11 +57,14 @@ public:
     void save(StateSink& w, const std::string& prefix = "sim.") const;
     //- Replace the state by a saved one (same settings and forces added in the same
     //  order); the engine is rebuilt around the restored particles.
+    //  A state of another dimension, or whose particles are not of the case's species
+    //  (diameter, density), is refused.
     void restore(const StateSource& r, const std::string& prefix = "sim.");
     //- Add a force applied with the others at the start of every step; returns it.
     ExternalForce<D>& addForce(std::unique_ptr<ExternalForce<D>> force);
 
 private:
+    void checkSpecies(const ParticleStore<D>& p, const std::string& path) const;
     Settings s_;
     ParticleStore<D> p_;
     std::unique_ptr<ParticleModel<D>> model_;

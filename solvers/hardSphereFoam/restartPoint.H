@@ -1,0 +1,51 @@
+// Which time directory a run starts from: complete restart points only, endTime checked, field dimensions checked.
+#ifndef restartPoint_H
+#define restartPoint_H
+
+#include "argList.H"
+#include "GeometricField.H"
+#include "Time.H"
+#include "autoPtr.H"
+
+namespace Foam
+{
+namespace restartPoint
+{
+
+//- The gas fields every write time holds and a restart reads.
+const wordList& gasFields();
+
+//- What the time directory `dir` lacks to be a restart point (gas fields,
+//  uniform/dpmState.h5). Empty when it is complete, or when it is the start of a new
+//  run (fields only: no uniform/time and no state file, as 0/).
+wordList missing(const fileName& dir);
+
+//- Whether the run continues from <startTime>/uniform/dpmState.h5.
+bool isRestart(const Time& runTime);
+
+//- The run's Time, as createTime.H, but a time directory that a stopped or killed run
+//  left incomplete is never started from: with startFrom latestTime the latest complete
+//  one is taken, each skipped one named in a warning; otherwise a fatal error names what
+//  the directory lacks and how to restart.
+autoPtr<Time> createTime(const argList& args);
+
+//- endTime before the start time is a fatal error; a run already at its endTime says
+//  so and returns false (nothing to do: no output is touched).
+bool anythingToDo(const Time& runTime);
+
+//- A fatal IO error unless the field read from its file has dimensions `dims`.
+template<class Field>
+void checkDimensions(const Field& f, const dimensionSet& dims, const char* what)
+{
+    if (f.dimensions() != dims)
+    {
+        FatalErrorInFunction
+            << f.objectPath() << ": dimensions " << f.dimensions() << " but " << f.name() << " is "
+            << what << ", dimensions " << dims << exit(FatalError);
+    }
+}
+
+} // End namespace restartPoint
+} // End namespace Foam
+
+#endif

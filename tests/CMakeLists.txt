@@ -276,6 +276,34 @@ case_test(hardSphereFoam.minimumFluidizationCurve tests/cases/minimumFluidizatio
     # another name would move its work there)
     --check "less(s['energy_maxClosureError'], 1e-9) and s['energy_Eother'] == 0")
 set_tests_properties(hardSphereFoam.minimumFluidizationCurve PROPERTIES LABELS "case;validation")
+# Issue 11: silent accepts refused before anything is written (the earlier summary.json
+# stays), zero-step runs, and the restart faults and signals (tests/cases/restart/).
+case_test(dpmRun.missingGravity settlingBed fail --keep-summary --rm constant/g
+    --log "cannot find .*constant/g: give gravity there")
+case_test(dpmRun.endTimeBeforeStart granularGas fail --keep-summary
+    --set system/controlDict endTime -0.1 --log "endTime -0.1 in system/controlDict is before startTime 0")
+case_test(dpmRun.nothingToDo granularGas ok --keep-summary
+    --set system/controlDict endTime 0 --log "Nothing to do: endTime = startTime = 0")
+case_test(dpmRun.zeroDeltaT granularGas fail --keep-summary
+    --set system/controlDict deltaT 0 --log "deltaT 0 in system/controlDict must be > 0")
+case_test(dpmRun.negativeThreads granularGas fail --keep-summary
+    --set ${P} nThreads -1 --log "nThreads -1 in .*dpmProperties must be >= 0")
+case_test(dpmRun.absurdSkin granularGas fail --keep-summary
+    --set ${P} neighbourList/skin 1000 --log "skin = 1000 .* is outside its range \\(0, 10\\]")
+case_test(hardSphereFoam.negativeUmfMultiple bubblingBed fail --keep-summary
+    --set ${P} coupling/inlet/uMfMultiple -3 --log "uMfMultiple in .* is -3 at t = 0 s: it must lie in \\[0")
+case_test(hardSphereFoam.negativeDragCoefficient bubblingBed fail --keep-summary
+    --set ${P} coupling/ErgunWenYuCoeffs/n -2.65 --log "coefficient n = -2.65 in .* is outside its range")
+case_test(hardSphereFoam.wallPatchAsInlet bubblingBed fail --keep-summary
+    --set ${P} coupling/inlet/patch walls --log "patch walls in .* is of type wall: an inflow needs a patch of type patch")
+case_test(hardSphereFoam.minVoidFractionRange bubblingBed fail --keep-summary
+    --set ${P} coupling/minVoidFraction 2 --log "Keyword minVoidFraction = 2 in .* is outside its range \\[0, 1\\]")
+case_test(hardSphereFoam.wrongFieldDimensions bubblingBed fail --keep-summary
+    --edit "s/^dimensions .*/dimensions [0 1 0 0 0 0 0]@SEMI@/" 0/U --log "0/U: dimensions .* but U is the interstitial gas velocity")
+case_test(hardSphereFoam.endTimeBeforeStart bubblingBed fail --keep-summary
+    --args -0.01 --log "endTime -0.01 in system/controlDict is before the start time 0")
+add_test(NAME hardSphereFoam.restartFaults COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/restart/restartFaults.sh)
+set_tests_properties(hardSphereFoam.restartFaults PROPERTIES LABELS case TIMEOUT 1200 ENVIRONMENT OMP_NUM_THREADS=1)
 # bin/plotBed on a small synthetic case: five PNGs that show the bed; missing data named.
 add_test(NAME plotBedScript COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot/testPlotBed.py)
 set_tests_properties(plotBedScript PROPERTIES LABELS unit)

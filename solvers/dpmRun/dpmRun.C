@@ -20,6 +20,8 @@ Description
 
 #include "dpmDictionary.H"
 #include "stopSignal.H"
+
+#include <cstdlib>
 #include "dpm/core/error.hpp"
 #include "dpm/run/particleRun.hpp"
 
@@ -111,7 +113,7 @@ int main(int argc, char *argv[])
         {
             Info<< nl << "Stopped by " << stopSignal::name(sig) << " at t = " << run->time()
                 << " s (dpmRun has no restart); wrote " << (dir/"summary.json") << nl << endl;
-            return 128 + sig;
+            std::exit(128 + sig);     // not return: argList's destructor exits with status 0
         }
         Info<< nl << "Collisions: " << label(run->stats().collisions())
             << ", dissipated energy: " << run->stats().dissipation.total() << " J" << nl

@@ -17,10 +17,10 @@ volScalarField p
 restartPoint::checkDimensions(U, dimVelocity, "the interstitial gas velocity (m/s)");
 restartPoint::checkDimensions(p, dimPressure, "the pressure relative to the operating pressure (Pa)");
 
-// A restart reads phi, alpha and alphaPhi of its time directory (restartPoint::createTime
-// made sure they are there); a new run computes them
-const IOobject::readOption restartRead =
-    restartPoint::isRestart(runTime) ? IOobject::MUST_READ : IOobject::READ_IF_PRESENT;
+// A restart reads phi, alpha and alphaPhi of its time directory: restartPoint::createTime
+// made sure they are there (these constructors read only with READ_IF_PRESENT; MUST_READ
+// would ignore the file); a new run computes them
+const IOobject::readOption restartRead = IOobject::READ_IF_PRESENT;
 surfaceScalarField phi
 (
     IOobject("phi", runTime.timeName(), mesh, restartRead, IOobject::AUTO_WRITE),

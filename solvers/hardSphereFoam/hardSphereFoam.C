@@ -23,6 +23,8 @@ Description
 #include "restartPoint.H"
 #include "stopSignal.H"
 
+#include <cstdlib>
+
 int main(int argc, char *argv[])
 {
     argList::addNote
@@ -104,7 +106,8 @@ int main(int argc, char *argv[])
     {
         Info<< "Stopped by " << stopSignal::name(sig) << " at t = " << runTime.timeName()
             << " s: wrote the restart point " << runTime.timePath() << " and the summary" << nl << endl;
-        return 128 + sig;
+        // not return: argList's destructor ends the process with status 0 (UPstream::exit)
+        std::exit(128 + sig);
     }
 
     Info<< "End\n" << endl;

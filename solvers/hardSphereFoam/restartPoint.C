@@ -28,12 +28,6 @@ wordList restartPoint::missing(const fileName& dir)
 }
 
 
-bool restartPoint::isRestart(const Time& runTime)
-{
-    return isFile(runTime.timePath()/"uniform"/"dpmState.h5");
-}
-
-
 autoPtr<Time> restartPoint::createTime(const argList& args)
 {
     Info<< "Create time\n" << endl;
@@ -45,7 +39,7 @@ autoPtr<Time> restartPoint::createTime(const argList& args)
     if (startFrom != "latestTime")
     {
         FatalErrorInFunction
-            << "time directory " << runTime->timePath() << " (startFrom " << startFrom
+            << "time directory " << runTime->timeName() << " of " << runTime->path() << " (startFrom " << startFrom
             << " in system/controlDict) is not a complete restart point: it lacks " << lacks
             << " (a run stopped while writing it). Restart from an earlier write time (startTime in"
             << " system/controlDict) or with startFrom latestTime, which skips incomplete times"
@@ -86,16 +80,17 @@ autoPtr<Time> restartPoint::createTime(const argList& args)
 bool restartPoint::anythingToDo(const Time& runTime)
 {
     const scalar start = runTime.value(), end = runTime.endTime().value(), dt = runTime.deltaTValue();
+    const word startName = Time::timeName(start), endName = Time::timeName(end);
     if (end < start - 0.5*dt)
     {
         FatalErrorInFunction
-            << "endTime " << end << " in system/controlDict is before the start time " << start
+            << "endTime " << endName << " in system/controlDict is before the start time " << startName
             << " (startFrom " << runTime.controlDict().getOrDefault<word>("startFrom", "latestTime")
-            << "): set endTime > " << start << exit(FatalError);
+            << "): set endTime > " << startName << exit(FatalError);
     }
     if (end < start + 0.5*dt)
     {
-        Info<< "Nothing to do: the run starts at its endTime " << end << " (time directory "
+        Info<< "Nothing to do: the run starts at its endTime " << endName << " (time directory "
             << runTime.timeName() << "); raise endTime in system/controlDict to continue it."
             << " No output was touched." << nl << "End" << nl << endl;
         return false;

@@ -20,9 +20,6 @@ const wordList& gasFields();
 //  run (fields only: no uniform/time and no state file, as 0/).
 wordList missing(const fileName& dir);
 
-//- Whether the run continues from <startTime>/uniform/dpmState.h5.
-bool isRestart(const Time& runTime);
-
 //- The run's Time, as createTime.H, but a time directory that a stopped or killed run
 //  left incomplete is never started from: with startFrom latestTime the latest complete
 //  one is taken, each skipped one named in a warning; otherwise a fatal error names what

@@ -8,6 +8,7 @@
 #   --set file entry value  foamDictionary -entry <entry> -set <value> on the copy's file
 #                           (entry scoped a/b/c; sets or adds)
 #   --remove file entry     foamDictionary -entry <entry> -remove
+#   --rm file               delete a file of the copy (a missing input)
 #   --edit 'sed' file       a sed edit, only for what foamDictionary cannot reach (list
 #                           elements such as blockMesh blocks); @SEMI@ stands for ';'
 #   --run 'command'         run in the case after a successful Allrun (e.g. a plotting script)
@@ -39,6 +40,7 @@ while [ $# -gt 0 ]; do
         --args) args="$2"; shift 2 ;;
         --set) foamDictionary -entry "$3" -set "$4" "$work/$2" > /dev/null || exit 2; shift 4 ;;
         --remove) foamDictionary -entry "$3" -remove "$work/$2" > /dev/null || exit 2; shift 3 ;;
+        --rm) rm "$work/$2" || exit 2; shift 2 ;;
         --edit)
             cp "$work/$3" "$work/$3.before"
             sed -i -e "${2//@SEMI@/;}" "$work/$3"

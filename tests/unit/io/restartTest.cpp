@@ -5,6 +5,7 @@
 #include "dpm/io/stateFile.hpp"
 
 #include <gtest/gtest.h>
+#include <hdf5.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -17,6 +18,24 @@ namespace {
 std::string scratch(const char* name)
 {
     return (std::filesystem::temp_directory_path()/name).string();
+}
+
+//- Rewrites a state file's format.version (-1: removes it, as in files of older builds).
+void setFormatVersion(const std::string& file, std::int64_t version)
+{
+    const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    if (H5Lexists(f, "format.version", H5P_DEFAULT) > 0) H5Ldelete(f, "format.version", H5P_DEFAULT);
+    if (version >= 0)
+    {
+        const hsize_t n = 1;
+        const hid_t space = H5Screate_simple(1, &n, nullptr);
+        const hid_t set = H5Dcreate2(f, "format.version", H5T_STD_I64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+        H5Dwrite(set, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, &version);
+        H5Dclose(set);
+        H5Sclose(space);
+    }
+    H5Fclose(f);
 }
 
 } // namespace
@@ -99,4 +118,47 @@ TEST(Restart, IncompleteOrForeignStateIsRefused)
     EXPECT_NE(foreign.find("was not saved by particleModel hardSphere"), std::string::npos) << foreign;
     std::remove(file.c_str());
     EXPECT_THROW(StateReader(scratch("noSuchDpmState.h5")), Error);
+}
+
+// A state is refused when it does not belong to the case: particles of another diameter
+// (the species' diameter changed), or a later format version; a file without
+// format.version (written before it existed) is version 0 and still loads.
+TEST(Restart, ForeignSpeciesAndNewerFormatAreRefusedOlderFormatLoads)
+{
+    const Settings s = settlingBox2D(0.9, 0.2, 0.3);
+    InitialFill fill;
+    fill.nParticles = 50;
+    Simulation<2> a = makeSimulation<2>(s, fill);
+    for (int k = 0; k < 10; ++k) a.step();
+    const std::string file = scratch("dpmRestartVersion.h5");
+    {
+        StateWriter w(file);
+        a.save(w);
+        w.commit();
+    }
+    auto message = [&](const Settings& settings)
+    {
+        Simulation<2> b = makeSimulation<2>(settings, fill);
+        try { b.restore(StateReader(file)); }
+        catch (const Error& e) { return std::string(e.what()); }
+        return std::string("accepted");
+    };
+    EXPECT_EQ(StateReader(file).formatVersion(), stateFormatVersion);
+    EXPECT_EQ(message(s), "accepted");
+    Settings bigger = s;
+    bigger.species[0].radius *= 1.01;
+    const std::string species = message(bigger);
+    EXPECT_NE(species.find("the state belongs to another case"), std::string::npos) << species;
+
+    // without format.version (a file of an older build): version 0, loads
+    setFormatVersion(file, -1);
+    EXPECT_EQ(StateReader(file).formatVersion(), 0);
+    EXPECT_EQ(message(s), "accepted");
+    // a later format version is refused by name
+    setFormatVersion(file, stateFormatVersion + 1);
+    std::string newer;
+    try { StateReader r(file); }
+    catch (const Error& e) { newer = e.what(); }
+    EXPECT_NE(newer.find("has format version " + std::to_string(stateFormatVersion + 1)), std::string::npos) << newer;
+    std::remove(file.c_str());
 }

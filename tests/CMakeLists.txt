@@ -279,7 +279,7 @@ set_tests_properties(hardSphereFoam.minimumFluidizationCurve PROPERTIES LABELS "
 # Issue 11: silent accepts refused before anything is written (the earlier summary.json
 # stays), zero-step runs, and the restart faults and signals (tests/cases/restart/).
 case_test(dpmRun.missingGravity settlingBed fail --keep-summary --rm constant/g
-    --log "cannot find .*constant/g: give gravity there")
+    --log "cannot find .*constant/g.?: give gravity there")
 case_test(dpmRun.endTimeBeforeStart granularGas fail --keep-summary
     --set system/controlDict endTime -0.1 --log "endTime -0.1 in system/controlDict is before startTime 0")
 case_test(dpmRun.nothingToDo granularGas ok --keep-summary
@@ -287,19 +287,19 @@ case_test(dpmRun.nothingToDo granularGas ok --keep-summary
 case_test(dpmRun.zeroDeltaT granularGas fail --keep-summary
     --set system/controlDict deltaT 0 --log "deltaT 0 in system/controlDict must be > 0")
 case_test(dpmRun.negativeThreads granularGas fail --keep-summary
-    --set ${P} nThreads -1 --log "nThreads -1 in .*dpmProperties must be >= 0")
+    --set ${P} nThreads -1 --log "nThreads -1 in .*dpmProperties.? must be >= 0")
 case_test(dpmRun.absurdSkin granularGas fail --keep-summary
     --set ${P} neighbourList/skin 1000 --log "skin = 1000 .* is outside its range \\(0, 10\\]")
 case_test(hardSphereFoam.negativeUmfMultiple bubblingBed fail --keep-summary
     --set ${P} coupling/inlet/uMfMultiple -3 --log "uMfMultiple in .* is -3 at t = 0 s: it must lie in \\[0")
 case_test(hardSphereFoam.negativeDragCoefficient bubblingBed fail --keep-summary
-    --set ${P} coupling/ErgunWenYuCoeffs/n -2.65 --log "coefficient n = -2.65 in .* is outside its range")
+    --set ${P} coupling/ErgunWenYuCoeffs "{ n -3@SEMI@ }" --log "coefficient n = -3 in .* is outside its range")
 case_test(hardSphereFoam.wallPatchAsInlet bubblingBed fail --keep-summary
     --set ${P} coupling/inlet/patch walls --log "patch walls in .* is of type wall: an inflow needs a patch of type patch")
 case_test(hardSphereFoam.minVoidFractionRange bubblingBed fail --keep-summary
     --set ${P} coupling/minVoidFraction 2 --log "Keyword minVoidFraction = 2 in .* is outside its range \\[0, 1\\]")
 case_test(hardSphereFoam.wrongFieldDimensions bubblingBed fail --keep-summary
-    --edit "s/^dimensions .*/dimensions [0 1 0 0 0 0 0]@SEMI@/" 0/U --log "0/U: dimensions .* but U is the interstitial gas velocity")
+    --edit "s/^dimensions .*/dimensions [0 1 0 0 0 0 0]@SEMI@/" 0/U --log "0/U.?: dimensions .* but U is the interstitial gas velocity")
 case_test(hardSphereFoam.endTimeBeforeStart bubblingBed fail --keep-summary
     --args -0.01 --log "endTime -0.01 in system/controlDict is before the start time 0")
 add_test(NAME hardSphereFoam.restartFaults COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/restart/restartFaults.sh)

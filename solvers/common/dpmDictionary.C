@@ -251,7 +251,7 @@ std::map<std::string, double> Foam::dpmDictionary::readCoefficients(const dictio
         {
             FatalIOErrorInFunction(dict)
                 << "coefficient " << e.keyword() << " = " << value << " in " << dict.name()
-                << " is outside its range [0, " << GREAT << ") (the drag laws' coefficients are exponents,"
+                << " is outside its range [0, 1e15) (the drag laws' coefficients are exponents,"
                 << " constants and switch values, none negative)" << exit(FatalIOError);
         }
         coeffs[e.keyword()] = value;

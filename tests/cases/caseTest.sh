@@ -6,7 +6,7 @@
 # Usage: caseTest.sh <case> <expect: ok|fail> [option]...
 #   --args 'a b'            arguments of the Allrun (e.g. an end time)
 #   --set file entry value  foamDictionary -entry <entry> -set <value> on the copy's file
-#                           (entry scoped a/b/c; sets or adds)
+#                           (entry scoped a/b/c; sets or adds; @SEMI@ stands for ';')
 #   --remove file entry     foamDictionary -entry <entry> -remove
 #   --rm file               delete a file of the copy (a missing input)
 #   --edit 'sed' file       a sed edit, only for what foamDictionary cannot reach (list
@@ -38,7 +38,7 @@ args=""; runs=(); logs=(); checks=(); keep=0
 while [ $# -gt 0 ]; do
     case "$1" in
         --args) args="$2"; shift 2 ;;
-        --set) foamDictionary -entry "$3" -set "$4" "$work/$2" > /dev/null || exit 2; shift 4 ;;
+        --set) foamDictionary -entry "$3" -set "${4//@SEMI@/;}" "$work/$2" > /dev/null || exit 2; shift 4 ;;
         --remove) foamDictionary -entry "$3" -remove "$work/$2" > /dev/null || exit 2; shift 3 ;;
         --rm) rm "$work/$2" || exit 2; shift 2 ;;
         --edit)

@@ -67,7 +67,7 @@ inflowSettings readInflow(const dictionary& in, const fvMesh& mesh)
         {
             FatalIOErrorInFunction(in)
                 << key << " in " << in.name() << " is " << value << " at t = " << t
-                << " s: it must lie in [0, " << GREAT << ") over the run (" << t0 << " to " << t1 << " s)"
+                << " s: it must lie in [0, 1e15) over the run (" << t0 << " to " << t1 << " s)"
                 << exit(FatalIOError);
         }
     }

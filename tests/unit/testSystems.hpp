@@ -71,4 +71,27 @@ double temperature(const dpm::ParticleStore<D>& p)
     return s/(D*p.size());
 }
 
+//- Contact value g(sigma) of the pair distribution: Henderson's for disks,
+//  (1 - 7 phi/16)/(1 - phi)^2, Carnahan-Starling's for spheres, (1 - phi/2)/(1 - phi)^3.
+inline double contactValue(int D, double phi)
+{
+    return D == 2 ? (1.0 - 7.0*phi/16.0)/((1.0 - phi)*(1.0 - phi))
+                  : (1.0 - 0.5*phi)/((1.0 - phi)*(1.0 - phi)*(1.0 - phi));
+}
+
+//- Enskog collision frequency per particle at granular temperature T (per-component
+//  velocity variance) and number density n: omega = n g(sigma) S <|g|>, with the collision
+//  "cross-section" S = 2 sigma (disks) or pi sigma^2 (spheres) and the Maxwellian mean
+//  relative speed <|g|> = sqrt(pi T) (disks) or 4 sqrt(T/pi) (spheres). So
+//  disks: 2 n sigma g sqrt(pi T); spheres: 4 n sigma^2 g sqrt(pi T).
+inline double enskogFrequency(const dpm::Settings& s, long N, double phi, double T)
+{
+    const int D = s.domain.dimension;
+    double volume = 1;
+    for (int d = 0; d < D; ++d) volume *= s.domain.hi[d] - s.domain.lo[d];
+    const double n = N/volume, sigma = 2.0*s.species[0].radius;
+    const double g = contactValue(D, phi);
+    return (D == 2 ? 2.0*n*sigma : 4.0*n*sigma*sigma)*g*std::sqrt(M_PI*T);
+}
+
 } // namespace dpmTest

@@ -286,3 +286,42 @@ TEST(SoftSphere, TooSoftStopsWithTheOverlap)
         EXPECT_NE(what.find("raise kn"), std::string::npos) << what;
     }
 }
+
+namespace {
+
+//- Contacts begun per particle and unit time, 2 C/(N t), of an elastic periodic soft-disk
+//  gas (phi 0.3, T = 1 (m/s)^2) relative to Enskog's hard-disk collision frequency, with kn
+//  set for an overlap `overlap` (of a diameter) at the mean relative speed sqrt(pi T).
+double softEnskogRatio(double overlap)
+{
+    const long N = 1000;
+    const double phi = 0.3, d = 1e-3, T = 1.0;
+    InitialFill fill;
+    Settings s = periodicGas(2, N, phi, d, 1.0, 0.0, fill, T);
+    s.particleModel = "softSphere";
+    s.softSphere.maxOverlap = overlap;
+    s.softSphere.impactVelocity = std::sqrt(M_PI*T);
+    const double omega = enskogFrequency(s, N, phi, T);
+    s.deltaT = 0.5/omega;
+    Simulation<2> sim = makeSimulation<2>(s, fill);
+    while (sim.stats().particleCollisions < 5*N) sim.step();     // the lattice melts
+    const auto c0 = sim.stats().particleCollisions;
+    const double ta = sim.time();
+    for (int k = 0; k < 40; ++k) sim.step();                       // ~ 20 contacts per particle
+    return 2.0*(sim.stats().particleCollisions - c0)/(N*(sim.time() - ta))/omega;
+}
+
+} // namespace
+
+// As the contacts stiffen, the soft gas's contact frequency approaches the hard-sphere
+// (Enskog) collision frequency: within 3% at an overlap of 0.2% of a diameter (statistical
+// error of 2e4 contacts 0.7%, Henderson's g(sigma) about 0.5%); at 2% overlap it lies below
+// (the particles' effective diameter shrinks with the overlap). Measured: 0.9452 at 2%,
+// 1.0009 at 0.2%: the deficit falls about linearly with the overlap, 2.7 times it.
+TEST(SoftSphere, EnskogFrequencyApproachedAsStiffnessGrows)
+{
+    const double soft = softEnskogRatio(0.02), stiff = softEnskogRatio(0.002);
+    std::printf("softSphere Enskog ratio: overlap 2%% %.4f, 0.2%% %.4f\n", soft, stiff);
+    EXPECT_NEAR(stiff, 1.0, 0.03);
+    EXPECT_NEAR((1.0 - soft)/0.02, 2.7, 1.0);    // the rate, per unit overlap fraction
+}

@@ -39,9 +39,11 @@ SoftSphereModel<D>::SoftSphereModel(ParticleStore<D>& particles, const Settings&
 }
 
 template<int D>
-void SoftSphereModel<D>::checkOverlap(double delta, double diameter, const std::string& what) const
+void SoftSphereModel<D>::checkOverlap(double delta, double diameter, long a, long b) const
 {
     if (delta <= s_.softSphere.overlapLimit*diameter) return;
+    const std::string what = b < 0 ? "particle " + std::to_string(a) + " and wall " + std::to_string(-1 - b)
+                                   : "particles " + std::to_string(a) + " and " + std::to_string(b);
     std::ostringstream os;
     os << "softSphere: " << what << " overlap by " << delta/diameter << " of a diameter at t = " << time_
        << " s, above overlapLimit " << s_.softSphere.overlapLimit << ": the contacts are too soft for the"
@@ -59,7 +61,7 @@ void SoftSphereModel<D>::pairForce(PairContact& c, double acting)
     const double delta = Ri + Rj - dist;
     if (delta <= 0) { c.touching = false; c.xi = {}; return; }
     if (!c.touching) { c.touching = true; c.xi = {}; ++stats_.particleCollisions; }
-    checkOverlap(delta, 2*std::min(Ri, Rj), "particles " + std::to_string(p_.id[i]) + " and " + std::to_string(p_.id[j]));
+    checkOverlap(delta, 2*std::min(Ri, Rj), p_.id[i], p_.id[j]);
     maxOverlap_ = std::max(maxOverlap_, delta/(2*std::min(Ri, Rj)));
     const Vec<D> n = x/dist;
     const double mEff = p_.mass[i]*p_.mass[j]/(p_.mass[i] + p_.mass[j]);
@@ -104,7 +106,7 @@ void SoftSphereModel<D>::wallForce(std::size_t i, int w, double acting)
     const double dist = box_.wallDistance(w, p_.r[dw][i]), delta = R - dist;
     if (delta <= 0) { wallTouching_[w][i] = 0; wallXi_[w][i] = {}; return; }
     if (!wallTouching_[w][i]) { wallTouching_[w][i] = 1; wallXi_[w][i] = {}; ++stats_.wallCollisions; }
-    checkOverlap(delta, 2*R, "particle " + std::to_string(p_.id[i]) + " and wall " + std::to_string(w));
+    checkOverlap(delta, 2*R, p_.id[i], -1 - w);
     maxOverlap_ = std::max(maxOverlap_, delta/(2*R));
     Vec<D> n = Vec<D>::Zero();
     n[dw] = Box<D>::wallNormalSign(w);

@@ -43,7 +43,8 @@ private:
     void wallForce(std::size_t i, int w, double acting);
     void kick(double h);
     void drift(double h);
-    void checkOverlap(double delta, double diameter, const std::string& what) const;
+    //- A dpm::Error naming particle a and particle b (b >= 0) or wall -1 - b beyond overlapLimit.
+    void checkOverlap(double delta, double diameter, long a, long b) const;
 
     ParticleStore<D>& p_;
     Settings s_;

@@ -325,3 +325,42 @@ TEST(SoftSphere, EnskogFrequencyApproachedAsStiffnessGrows)
     EXPECT_NEAR(stiff, 1.0, 0.03);
     EXPECT_NEAR((1.0 - soft)/0.02, 2.7, 1.0);    // the rate, per unit overlap fraction
 }
+
+namespace {
+
+//- Freely cooling smooth soft disks (e = 0.9, phi 0.3, T0 = 1 (m/s)^2): T/T_Haff - 1 when the
+//  gas has cooled to about T0/3, T_Haff = T0/(1 + t/tau)^2 with 1/tau = (1 - e^2) omega0/(2 D)
+//  as in kineticTheoryTest (Enskog's omega0 at T0).
+double haffDeviation(const std::string& model, double overlap)
+{
+    const long N = 1000;
+    const double phi = 0.3, d = 1e-3, T0 = 1.0, e = 0.9;
+    InitialFill fill;
+    Settings s = periodicGas(2, N, phi, d, e, 0.0, fill, T0);
+    s.particleModel = model;
+    s.softSphere.maxOverlap = overlap;
+    s.softSphere.impactVelocity = std::sqrt(M_PI*T0);
+    const double omega0 = enskogFrequency(s, N, phi, T0);
+    s.deltaT = 0.5/omega0;
+    const double tau = 2.0*2/((1.0 - e*e)*omega0);
+    Simulation<2> sim = makeSimulation<2>(s, fill);
+    double T = T0;
+    while (T > T0/3) { sim.step(); T = temperature<2>(sim.particles()); }
+    return T/(T0/std::pow(1.0 + sim.time()/tau, 2)) - 1.0;
+}
+
+} // namespace
+
+// The cooling of an inelastic gas approaches the hard-sphere model's as the contacts stiffen:
+// T/T_Haff at T0/3 within 0.03 of the event-driven engine's on the same fill at 0.2% overlap;
+// softer contacts cool more slowly (fewer contacts, see the Enskog test). Both lie some
+// percent above Haff's law itself at this density and N (velocity correlations of a cooling
+// gas). Measured: hardSphere 0.0594; softSphere 0.0757 at 2% overlap, 0.0575 at 0.2%.
+TEST(SoftSphere, HaffCoolingApproachedAsStiffnessGrows)
+{
+    const double hard = haffDeviation("hardSphere", 0), soft = haffDeviation("softSphere", 0.02);
+    const double stiff = haffDeviation("softSphere", 0.002);
+    std::printf("T/T_Haff - 1 at T0/3: hardSphere %.4f, softSphere overlap 2%% %.4f, 0.2%% %.4f\n", hard, soft, stiff);
+    EXPECT_NEAR(stiff, hard, 0.03);
+    EXPECT_GT(soft, stiff);
+}

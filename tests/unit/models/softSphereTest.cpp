@@ -364,3 +364,27 @@ TEST(SoftSphere, HaffCoolingApproachedAsStiffnessGrows)
     EXPECT_NEAR(stiff, hard, 0.03);
     EXPECT_GT(soft, stiff);
 }
+
+// One thread or two: the pairs are computed in parallel and summed in list order, the
+// particle loops are independent, so the trajectories are bit-identical (a gas of 6,000
+// disks: loops that long run in parallel).
+TEST(SoftSphere, OneAndTwoThreadsAreBitIdentical)
+{
+    auto run = [](int threads)
+    {
+        InitialFill fill;
+        Settings s = periodicGas(2, 6000, 0.5, 1e-3, 0.9, 0.2, fill, 0.01);
+        s.particleModel = "softSphere";
+        s.softSphere.impactVelocity = 0.2;
+        s.deltaT = 1e-4;
+        s.nThreads = threads;
+        Simulation<2> sim = makeSimulation<2>(s, fill);
+        for (int k = 0; k < 10; ++k) sim.step();
+        return std::make_pair(sim.particles().v, sim.stats().dissipation.total());
+    };
+    const auto one = run(1), two = run(2);
+    EXPECT_EQ(one.first[0], two.first[0]);
+    EXPECT_EQ(one.first[1], two.first[1]);
+    EXPECT_EQ(one.second, two.second);
+    EXPECT_GT(one.second, 0.0);
+}

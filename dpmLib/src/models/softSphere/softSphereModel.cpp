@@ -10,6 +10,14 @@
 
 namespace dpm {
 
+namespace {
+
+//- Loops shorter than this run on one thread: a parallel region costs more than it saves
+//  (and far more on a machine whose cores are busy).
+constexpr long parallelMinimum = 4096;
+
+} // namespace
+
 template<int D>
 SoftSphereModel<D>::SoftSphereModel(ParticleStore<D>& particles, const Settings& s, double startTime)
 :
@@ -52,17 +60,18 @@ void SoftSphereModel<D>::checkOverlap(double delta, double diameter, long a, lon
 }
 
 template<int D>
-void SoftSphereModel<D>::pairForce(PairContact& c, double acting)
+typename SoftSphereModel<D>::PairResult SoftSphereModel<D>::pairForce(PairContact& c, double acting) const
 {
+    PairResult out;
     const std::size_t i = c.i, j = c.j;
     Vec<D> x;
     for (int d = 0; d < D; ++d) x[d] = box_.minImage(d, p_.r[d][i] - p_.r[d][j]);
     const double dist = x.norm(), Ri = p_.radius[i], Rj = p_.radius[j];
     const double delta = Ri + Rj - dist;
-    if (delta <= 0) { c.touching = false; c.xi = {}; return; }
-    if (!c.touching) { c.touching = true; c.xi = {}; ++stats_.particleCollisions; }
-    checkOverlap(delta, 2*std::min(Ri, Rj), p_.id[i], p_.id[j]);
-    maxOverlap_ = std::max(maxOverlap_, delta/(2*std::min(Ri, Rj)));
+    if (delta <= 0) { c.touching = false; c.xi = {}; return out; }
+    if (!c.touching) { c.touching = true; c.xi = {}; out.began = true; }
+    out.touching = true;
+    out.overlap = delta/(2*std::min(Ri, Rj));
     const Vec<D> n = x/dist;
     const double mEff = p_.mass[i]*p_.mass[j]/(p_.mass[i] + p_.mass[j]);
     Vec<D> vrel;
@@ -73,7 +82,7 @@ void SoftSphereModel<D>::pairForce(PairContact& c, double acting)
     if (p_.rotating) vrel -= crossWN<D>(spin, n);
     const double vn = vrel.dot(n), gamma = pp_.dampingCoefficient(mEff);
     const double fn = pp_.kn*delta - gamma*vn;
-    stats_.dissipation.particleNormal += gamma*vn*vn*acting;
+    out.normal = gamma*vn*vn*acting;
     Vec<D> f = fn*n;
     if (p_.rotating && pp_.mu > 0)
     {
@@ -86,16 +95,36 @@ void SoftSphereModel<D>::pairForce(PairContact& c, double acting)
         if (ftNorm > limit)                                 // Coulomb: slide, the spring gives up energy
         {
             const double scale = ftNorm > 0 ? limit/ftNorm : 0.0;
-            stats_.dissipation.particleTangential += 0.5*pp_.kt()*xi.squaredNorm()*(1.0 - scale*scale);
+            out.tangential = 0.5*pp_.kt()*xi.squaredNorm()*(1.0 - scale*scale);
             xi *= scale;
             ft *= scale;
         }
         for (int d = 0; d < D; ++d) c.xi[d] = xi[d];
         f += ft;
         const AngVec<D> nf = crossNJ<D>(n, ft);
-        for (int k = 0; k < rotationComponents<D>; ++k) { T_[k][i] -= Ri*nf[k]; T_[k][j] -= Rj*nf[k]; }
+        for (int k = 0; k < rotationComponents<D>; ++k) out.nf[k] = nf[k];
     }
-    for (int d = 0; d < D; ++d) { F_[d][i] += f[d]; F_[d][j] -= f[d]; }
+    for (int d = 0; d < D; ++d) out.f[d] = f[d];
+    return out;
+}
+
+template<int D>
+void SoftSphereModel<D>::addPair(const PairContact& c, const PairResult& r)
+{
+    if (!r.touching) return;
+    const std::size_t i = c.i, j = c.j;
+    if (r.began) ++stats_.particleCollisions;
+    checkOverlap(r.overlap, 1.0, p_.id[i], p_.id[j]);
+    maxOverlap_ = std::max(maxOverlap_, r.overlap);
+    stats_.dissipation.particleNormal += r.normal;
+    stats_.dissipation.particleTangential += r.tangential;
+    if (p_.rotating)
+        for (int k = 0; k < rotationComponents<D>; ++k)
+        {
+            T_[k][i] -= p_.radius[i]*r.nf[k];
+            T_[k][j] -= p_.radius[j]*r.nf[k];
+        }
+    for (int d = 0; d < D; ++d) { F_[d][i] += r.f[d]; F_[d][j] -= r.f[d]; }
 }
 
 template<int D>
@@ -149,7 +178,9 @@ void SoftSphereModel<D>::computeForces(double acting)
     for (int d = 0; d < D; ++d)
     {
         vAt_[d].resize(p_.size());
-        for (std::size_t i = 0; i < p_.size(); ++i) vAt_[d][i] = p_.v[d][i] + F_[d][i]*p_.invMass[i]*0.5*acting;
+        const long n = static_cast<long>(p_.size());
+        #pragma omp parallel for schedule(static) if(n >= parallelMinimum)
+        for (long i = 0; i < n; ++i) vAt_[d][i] = p_.v[d][i] + F_[d][i]*p_.invMass[i]*0.5*acting;
     }
     for (std::size_t k = 0; k < T_.size() && p_.rotating; ++k)
     {
@@ -164,7 +195,12 @@ void SoftSphereModel<D>::computeForces(double acting)
         list_.build(p_, box_, s_.neighbourList.skin);
         ++stats_.listBuilds;
     }
-    for (PairContact& c : list_.pairs()) pairForce(c, acting);
+    auto& pairs = list_.pairs();
+    const long nPairs = static_cast<long>(pairs.size());
+    results_.resize(pairs.size());
+    #pragma omp parallel for schedule(static) if(nPairs >= parallelMinimum)
+    for (long k = 0; k < nPairs; ++k) results_[k] = pairForce(pairs[k], acting);
+    for (long k = 0; k < nPairs; ++k) addPair(pairs[k], results_[k]);
     for (int w = 0; w < 2*D; ++w)
     {
         if (!box_.hasWall(w)) continue;
@@ -182,8 +218,12 @@ void SoftSphereModel<D>::computeForces(double acting)
 template<int D>
 void SoftSphereModel<D>::kick(double h)
 {
+    const long n = static_cast<long>(p_.size());
     for (int d = 0; d < D; ++d)
-        for (std::size_t i = 0; i < p_.size(); ++i) p_.v[d][i] += F_[d][i]*p_.invMass[i]*h;
+    {
+        #pragma omp parallel for schedule(static) if(n >= parallelMinimum)
+        for (long i = 0; i < n; ++i) p_.v[d][i] += F_[d][i]*p_.invMass[i]*h;
+    }
     for (int k = 0; k < static_cast<int>(T_.size()) && p_.rotating; ++k)
         for (std::size_t i = 0; i < p_.size(); ++i) p_.omega[k][i] += T_[k][i]/p_.inertia[i]*h;
     for (int w = 0; w < 2*D; ++w)
@@ -193,13 +233,17 @@ void SoftSphereModel<D>::kick(double h)
 template<int D>
 void SoftSphereModel<D>::drift(double h)
 {
+    const long n = static_cast<long>(p_.size());
     for (int d = 0; d < D; ++d)
-        for (std::size_t i = 0; i < p_.size(); ++i)
+    {
+        #pragma omp parallel for schedule(static) if(n >= parallelMinimum)
+        for (long i = 0; i < n; ++i)
         {
             double& x = p_.r[d][i];
             x += p_.v[d][i]*h;
             x += box_.wrapShift(d, x);
         }
+    }
 }
 
 template<int D>

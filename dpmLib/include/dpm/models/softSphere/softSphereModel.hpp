@@ -39,7 +39,17 @@ private:
     //- Contact forces and torques at the positions and velocities now; dissipation over
     //  `acting`, the time these forces act (a sub-step; half of one at the very start).
     void computeForces(double acting);
-    void pairForce(PairContact& c, double acting);
+    //- One pair's force (on i; j gets minus it), torque arm term n x F_t, dissipation and
+    //  whether its contact began, computed without touching shared state, so that pairs
+    //  run in parallel and are summed in list order: bit-identical for any thread count.
+    struct PairResult
+    {
+        std::array<double, 3> f{}, nf{};
+        double normal = 0, tangential = 0, overlap = 0;
+        bool touching = false, began = false;
+    };
+    PairResult pairForce(PairContact& c, double acting) const;
+    void addPair(const PairContact& c, const PairResult& r);
     void wallForce(std::size_t i, int w, double acting);
     void kick(double h);
     void drift(double h);
@@ -62,6 +72,7 @@ private:
     std::array<std::vector<double>, D> vAt_;
     std::array<std::vector<double>, rotationComponents<D>> wAt_;
     EngineStats stats_;
+    std::vector<PairResult> results_;
     bool forcesValid_ = false;
 };
 

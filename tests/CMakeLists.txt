@@ -22,6 +22,7 @@ set(DPM_UNIT_TESTS_FILES
     diagnostics/energyBudgetTest
     diagnostics/flowStructureTest
     diagnostics/momentumBudgetTest
+    diagnostics/tableA1Test
     io/particleOutputTest
     io/restartTest
 )
@@ -132,9 +133,6 @@ case_test(dpmRun.neighbourListCapacityTooSmall granularGas fail --keep-summary
     --log "neighbour list too small for the particles")
 
 # hardSphereFoam validation cases (tests/cases/<name>).
-# Ergun's pressure drop (Pa) of the column for the summary's mean void fraction, plus the gas's
-# own weight in the pores.
-set(ERGUN_DP "(s['domainMaxZ'] - s['domainMinZ'])*(ergun_gradient(s['meanVoidFraction'], s['superficialVelocity'], d, s['gasDensity'], mu) + s['gasDensity']*g*s['meanVoidFraction'])")
 # The gas density of eq. 2.43 at the case's operating pressure, exactly (the same formula).
 set(IDEAL_GAS "near(s['gasDensity'], ideal_gas_density(p0, M, T), 1e-12)")
 # A single 100 um sphere released in still air (0.25 s).
@@ -149,15 +147,35 @@ case_test(hardSphereFoam.terminalVelocity tests/cases/terminalVelocity ok
     --check "near(s['meanSlipVelocityZ'], s['terminalVelocity'], 1e-3)"
     # gas loss and particle gain are the same force summed twice: rounding (measured 5e-16)
     --check "less(s['maxMomentumExchangeRelativeError'], 1e-12)")
-# A frozen bed (periodic sideways) gives Ergun's pressure drop for its mean void fraction.
-# Within 2%: Ergun's law is for a uniform bed, and this random bed's cells differ (the
-# layered form the code writes, ergunFixedBed, with a layer's cells in parallel, lies 5%
-# above); measured +4e-6 at 1 bar and -1.2% at 21 bar, where the inertial term carries 94%.
+# A frozen bed (periodic sideways, cell form) against Ergun layer by layer
+# (cases/fixedBed/layerErgun.py): each layer's Ergun for its cells in parallel, the half
+# cells by inlet and outlet included, and the first layer's superficial velocity at its
+# cell centres. Issue 9: the inlet half cell carried the gas's weight alone (0.0145 Pa
+# against 2.29), the first layer's centres 0.40 m/s with 0.50 through them, which the mean
+# void fraction's Ergun (the test before, 2%) hid behind the looser end layers. Tolerances
+# (measured at the fix, 2.5 mm and 5 mm cells): the cell form interpolates rAU between
+# layers of different void fraction (design/coupling.md), which costs the end layers most:
+# half cells 20% (0.83 and 0.82; 0.94 and 0.94), layers 6% (0.944-0.999; 0.969-0.981),
+# first layer's velocity 5% (+4.6%; +2.4%), whole bed 5% (0.970; 0.969); the inlet half
+# cell is now treated as the outlet's: their ratios within 2% (0.8%; 0.4%).
+set(LAYER_ERGUN "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cases/fixedBed/layerErgun.py")
 case_test(hardSphereFoam.fixedBedErgun1bar tests/cases/fixedBed ok
-    --check "${IDEAL_GAS}" --check "near(s['pressureDropLast'], ${ERGUN_DP}, 0.02)")
+    --set system/controlDict writeInterval 500 --run "${LAYER_ERGUN}" --check "${IDEAL_GAS}")
 case_test(hardSphereFoam.fixedBedErgun21bar tests/cases/fixedBed ok
     --set ${GASP} operatingPressure 21e5
-    --check "${IDEAL_GAS}" --check "near(s['pressureDropLast'], ${ERGUN_DP}, 0.02)")
+    --set system/controlDict writeInterval 500 --run "${LAYER_ERGUN}" --check "${IDEAL_GAS}")
+# the issue's 5 mm cells (whole bed 0.887 of the layered Ergun before the fix, 0.969 after)
+case_test(hardSphereFoam.fixedBedLayers5mmCells tests/cases/fixedBed ok
+    --edit "s/(4 4 8)/(2 2 4)/" system/blockMeshDict
+    --set system/controlDict writeInterval 500 --run "${LAYER_ERGUN}")
+# A settling layer in a closed column of 1 x 1 x 25 cells, cell form (cases/closedColumn):
+# adjustPhi balanced fluxes that held eps g.Sf, unequal at floor and lid, and stopped with
+# "Continuity error cannot be removed by adjusting the outflow" in the first step (issue 9);
+# the body forces now come after it, as DPMFoam's. The run must reach its end time, and the
+# momentum exchange stay exact (rounding, measured 3.5e-15).
+case_test(hardSphereFoam.closedColumnCellForm tests/cases/closedColumn ok
+    --check "near(s['simulatedTime'], foam('system/controlDict', 'endTime'), 1e-12)"
+    --check "less(s['maxMomentumExchangeRelativeError'], 1e-12)")
 # Bad input to the coupled solver (blockMesh lists: sed, which foamDictionary cannot reach).
 case_test(hardSphereFoam.unknownDragLaw tests/cases/fixedBed fail
     --set ${P} coupling/dragModel stokesDrag

@@ -19,6 +19,8 @@ Description
 
 #include "fvCFD.H"
 #include "pimpleControl.H"
+#include "wallFvPatch.H"
+#include "fixedFluxPressureFvPatchScalarField.H"
 #include "dpmCoupling.H"
 
 int main(int argc, char *argv[])

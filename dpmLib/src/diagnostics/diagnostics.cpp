@@ -3,6 +3,7 @@
 #include "dpm/core/error.hpp"
 #include "dpm/io/timeSeries.hpp"
 
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <utility>
@@ -29,6 +30,7 @@ Diagnostics<D>::Diagnostics(const DiagnosticsSettings& s, const Simulation<D>& s
     {
         budget_ = std::make_unique<EnergyBudget<D>>(sim);
         energyFile_ = openTimeSeries(dir_ + "/energyBudget.dat", EnergyBudget<D>::columns(), restartTime);
+        startTableA1();
     }
     if (s_.flowStructure)
     {
@@ -91,6 +93,52 @@ void Diagnostics<D>::writeEnergyRow()
     const EnergyBudgetRow r = budget_->now();
     maxClosure_ = std::max(maxClosure_, std::abs(r.closureError));
     writeTimeSeriesRow(energyFile_, EnergyBudget<D>::values(r));
+    sampleTableA1(r);
+}
+
+//- Table A1's window: from statisticsStartTime, E_pot,mf of the bed packed at eps_mf.
+template<int D>
+void Diagnostics<D>::startTableA1()
+{
+    const auto& p = sim_.particles();
+    const auto& dom = sim_.settings().domain;
+    double M = 0, V = 0, rMean = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        M += p.mass[i];
+        V += 4.0/3.0*M_PI*p.radius[i]*p.radius[i]*p.radius[i];
+        rMean += p.radius[i];
+    }
+    if (p.size() > 0) rMean /= p.size();
+    // the bottom: the horizontal extents; in 2-D times one particle diameter, the disks' layer
+    double area = D == 2 ? 2.0*rMean : 1.0;
+    for (int d = 0; d < D - 1; ++d) area *= dom.hi[d] - dom.lo[d];
+    const double g = std::abs(sim_.settings().gravity[D - 1]);
+    tableA1_ = TableA1Window(s_.statisticsStartTime, massCentreAtMinimumFluidization(V, area, s_.voidFractionMf),
+                             M*g, M*g*dom.lo[D - 1], g);
+}
+
+template<int D>
+void Diagnostics<D>::sampleTableA1(const EnergyBudgetRow& r)
+{
+    const auto& p = sim_.particles();
+    const double floor = sim_.settings().domain.lo[D - 1];
+    double M = 0, mh = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        M += p.mass[i];
+        mh += p.mass[i]*(p.r[D - 1][i] - floor);
+    }
+    TableA1Sample a;
+    a.time = r.time;
+    a.kinetic = r.kinetic;
+    a.rotational = r.rotational;
+    a.potential = r.potential;
+    a.input = r.drag + r.buoyancy;
+    a.dissipated = r.dissipated.total();
+    a.thetaGlobal = globalGranularTemperature(p);
+    a.massCentre = M > 0 ? mh/M : 0.0;
+    tableA1_.add(a);
 }
 
 template<int D>
@@ -130,6 +178,17 @@ void Diagnostics<D>::addTo(Summary& s) const
         const auto values = EnergyBudget<D>::values(r);
         for (std::size_t k = 1; k < names.size(); ++k) s.add("energy_" + names[k], values[k]);
         s.add("energy_maxClosureError", maxClosure_);
+        const TableA1Row a = tableA1_.row();
+        for (const auto& [name, value] : std::vector<std::pair<const char*, double>>{
+                 {"W_drg", a.W_drg}, {"W_dsp", a.W_dsp}, {"E_kin", a.E_kin}, {"E_rot", a.E_rot},
+                 {"E_pot", a.E_pot}, {"E_tot", a.E_tot}, {"E_kinToE_tot", a.E_kinToE_tot},
+                 {"E_potToE_tot", a.E_potToE_tot}, {"E_rotToE_tot", a.E_rotToE_tot},
+                 {"E_kinRotToE_pot", a.E_kinRotToE_pot}, {"E_pot_mf", a.E_pot_mf},
+                 {"E_kinRotToE_potMinusE_pot_mf", a.E_kinRotToE_potMinusE_pot_mf},
+                 {"thetaGlobal", a.theta}, {"massCentreMean", a.massCentre}, {"massCentreMf", a.massCentreMf},
+                 {"fr", a.fr}, {"frMf", a.frMf}, {"tableA1Duration", a.duration}})
+            s.add(name, value);
+        s.add("tableA1Samples", a.samples);
     }
     if (s_.flowStructure)
     {
@@ -175,7 +234,11 @@ void Diagnostics<D>::save(StateSink& w) const
 {
     putScalars(w, "diagnostics.", stateEntries(*this));
     w.putInts("diagnostics.lastParticleCollisions", {static_cast<std::int64_t>(lastParticleCollisions_)});
-    if (budget_) budget_->save(w);
+    if (budget_)
+    {
+        budget_->save(w);
+        putScalars(w, "diagnostics.tableA1.", const_cast<TableA1Window&>(tableA1_).entries());
+    }
     if (probes_) probes_->save(w);
     if (tracers_) tracers_->save(w);
 }
@@ -188,7 +251,11 @@ void Diagnostics<D>::restore(const StateSource& r)
     const std::vector<std::int64_t> n = r.ints("diagnostics.lastParticleCollisions");
     if (n.size() != 1) throw Error("state file " + r.path() + ": diagnostics.lastParticleCollisions is not a single value");
     lastParticleCollisions_ = n[0];
-    if (budget_) budget_->restore(r);
+    if (budget_)
+    {
+        budget_->restore(r);
+        getScalars(r, "diagnostics.tableA1.", tableA1_.entries());
+    }
     if (probes_) probes_->restore(r);
     if (tracers_) tracers_->restore(r);
 }

@@ -46,7 +46,10 @@ dpmCouplingOf<D>::dpmCouplingOf
     fields_(phase_, diagnosticsSwitch(props, "particleFields"), diagnosticsSwitch(props, "timeAverages")),
     progressInterval_(dpmDictionary::readProgressInterval(props))
 {
-    const dpm::DiagnosticsSettings ds = dpmDictionary::readDiagnostics(props, {"particleFields", "timeAverages"});
+    dpm::DiagnosticsSettings ds = dpmDictionary::readDiagnostics(props, {"particleFields", "timeAverages"});
+    // Table A1's window and E_pot,mf: the coupling's statistics window and eps_mf
+    ds.statisticsStartTime = coupling_.statisticsStartTime;
+    ds.voidFractionMf = coupling_.minimumFluidizationVoidFraction;
     rowInterval_ = ds.sampleInterval;
     try
     {

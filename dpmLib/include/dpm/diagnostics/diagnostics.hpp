@@ -8,6 +8,7 @@
 #include "dpm/models/simulation.hpp"
 #include "dpm/io/summary.hpp"
 #include "dpm/diagnostics/tracers.hpp"
+#include "dpm/diagnostics/tableA1.hpp"
 
 #include <fstream>
 #include <memory>
@@ -25,6 +26,8 @@ struct DiagnosticsSettings
     std::vector<std::array<double, 3>> probes;  // void-fraction probe points (hardSphereFoam)
     int histogramBins = 50;         // of each probe's void-fraction histogram over [0, 1]
     std::vector<long long> tracers; // particle ids followed (hardSphereFoam)
+    double statisticsStartTime = 0; // Table A1's window starts here (energyBudget)
+    double voidFractionMf = 0.4;    // eps_mf of Table A1's E_pot,mf (Table 3.1)
     bool any() const
     { return energyBudget || flowStructure || particleOutput || !probes.empty() || !tracers.empty(); }
 };
@@ -54,6 +57,8 @@ private:
     template<class Self> static auto stateEntries(Self& s);
     void writeEnergyRow();
     void writeFlowRow(const std::vector<double>* voidFraction);
+    void startTableA1();
+    void sampleTableA1(const EnergyBudgetRow& r);
     FluidGrid<D> cellsForMeasures() const;
 
     DiagnosticsSettings s_;
@@ -61,6 +66,7 @@ private:
     FluidGrid<D> grid_;
     std::string dir_;
     std::unique_ptr<EnergyBudget<D>> budget_;
+    TableA1Window tableA1_;
     std::unique_ptr<ParticleSeries> series_;
     std::unique_ptr<VoidFractionProbes<D>> probes_;
     std::unique_ptr<Tracers<D>> tracers_;

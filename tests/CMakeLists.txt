@@ -153,11 +153,13 @@ case_test(hardSphereFoam.terminalVelocity tests/cases/terminalVelocity ok
 # cell centres. Issue 9: the inlet half cell carried the gas's weight alone (0.0145 Pa
 # against 2.29), the first layer's centres 0.40 m/s with 0.50 through them, which the mean
 # void fraction's Ergun (the test before, 2%) hid behind the looser end layers. Tolerances
-# (measured at the fix, 2.5 mm and 5 mm cells): the cell form interpolates rAU between
-# layers of different void fraction (design/coupling.md), which costs the end layers most:
-# half cells 20% (0.83 and 0.82; 0.94 and 0.94), layers 6% (0.944-0.999; 0.969-0.981),
-# first layer's velocity 5% (+4.6%; +2.4%), whole bed 5% (0.970; 0.969); the inlet half
-# cell is now treated as the outlet's: their ratios within 2% (0.8%; 0.4%).
+# (measured at the fix; 2.5 mm cells at 1 bar, 21 bar; 5 mm cells): the cell form
+# interpolates rAU between layers of different void fraction (design/coupling.md), which
+# costs the end layers most, the outlet's half cell too (its fixed-value treatment is
+# OpenFOAM's, unchanged): half cells 25% (inlet 0.83, 0.81, 0.94; outlet 0.82, 0.80,
+# 0.94), layers 6% (0.940-0.999), first layer's velocity 5% (+4.6%, +2.4% at 5 mm), whole
+# bed 5% (0.970, 0.969 at 5 mm); the inlet half cell is now treated as the outlet's: their
+# ratios within 3% (0.8%, 2.0%, 0.4%).
 set(LAYER_ERGUN "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cases/fixedBed/layerErgun.py")
 case_test(hardSphereFoam.fixedBedErgun1bar tests/cases/fixedBed ok
     --set system/controlDict writeInterval 500 --run "${LAYER_ERGUN}" --check "${IDEAL_GAS}")

@@ -138,6 +138,7 @@ void Diagnostics<D>::sampleTableA1(const EnergyBudgetRow& r)
     a.dissipated = r.dissipated.total();
     a.thetaGlobal = globalGranularTemperature(p);
     a.massCentre = M > 0 ? mh/M : 0.0;
+    a.initialTotal = r.initialTotal;
     tableA1_.add(a);
 }
 
@@ -185,6 +186,8 @@ void Diagnostics<D>::addTo(Summary& s) const
                  {"E_potToE_tot", a.E_potToE_tot}, {"E_rotToE_tot", a.E_rotToE_tot},
                  {"E_kinRotToE_pot", a.E_kinRotToE_pot}, {"E_pot_mf", a.E_pot_mf},
                  {"E_kinRotToE_potMinusE_pot_mf", a.E_kinRotToE_potMinusE_pot_mf},
+                 {"W_dspToW_drgPlusE_tot0", a.W_dspToW_drgPlusE_tot0},
+                 {"W_dspPlusE_totToE_potMinusE_pot_mf", a.W_dspPlusE_totToE_potMinusE_pot_mf},
                  {"thetaGlobal", a.theta}, {"massCentreMean", a.massCentre}, {"massCentreMf", a.massCentreMf},
                  {"fr", a.fr}, {"frMf", a.frMf}, {"tableA1Duration", a.duration}})
             s.add(name, value);

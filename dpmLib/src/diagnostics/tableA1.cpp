@@ -57,6 +57,7 @@ void TableA1Window::add(const TableA1Sample& s)
     sumPot_ += s.potential;
     sumTheta_ += s.thetaGlobal;
     sumH_ += s.massCentre;
+    initialTotal_ = s.initialTotal;
 }
 
 TableA1Row TableA1Window::row() const
@@ -86,6 +87,15 @@ TableA1Row TableA1Window::row() const
     }
     if (r.E_pot != 0) r.E_kinRotToE_pot = (r.E_kin + r.E_rot)/r.E_pot;
     if (r.E_pot != r.E_pot_mf) r.E_kinRotToE_potMinusE_pot_mf = (r.E_kin + r.E_rot)/(r.E_pot - r.E_pot_mf);
+    // The table's printed values of these two columns follow W_dsp x 1 s / (W_drg x 1 s +
+    // E_tot^0) and (W_dsp x 1 s + E_tot)/(E_pot - E_pot,mf): in every row, these give
+    // E_tot^0 = 6.4-7.2 mJ (a bed near rest) and E_pot,mf = 5.10-5.14 mJ (as the other
+    // columns), and the ideal-collision rows (W_dsp = 0) print E_tot/(E_pot - E_pot,mf)
+    // (2.678 = 8.315/3.10), not their (E_kin + E_rot)/(E_pot - E_pot,mf) (0.0347): the
+    // second header leaves out E_pot. Eq. 2.64's f_dsp at the end is energy_fDsp.
+    if (r.W_drg*1.0 + initialTotal_ != 0) r.W_dspToW_drgPlusE_tot0 = r.W_dsp*1.0/(r.W_drg*1.0 + initialTotal_);
+    if (r.E_pot != r.E_pot_mf)
+        r.W_dspPlusE_totToE_potMinusE_pot_mf = (r.W_dsp*1.0 + r.E_tot)/(r.E_pot - r.E_pot_mf);
     r.theta = sumTheta_/n_;
     r.massCentre = sumH_/n_;
     // Eq. 3.7: "Fr = E_gran/E_pot = theta/(g <h>)"; Table A1's fr columns:
@@ -100,7 +110,7 @@ std::vector<std::pair<std::string, double*>> TableA1Window::entries()
     return {{"samples", &n_}, {"t0", &t0_}, {"t1", &t1_}, {"input0", &input0_}, {"input1", &input1_},
             {"dissipated0", &dsp0_}, {"dissipated1", &dsp1_}, {"sumKinetic", &sumKin_},
             {"sumRotational", &sumRot_}, {"sumPotential", &sumPot_}, {"sumTheta", &sumTheta_},
-            {"sumMassCentre", &sumH_}};
+            {"sumMassCentre", &sumH_}, {"initialTotal", &initialTotal_}};
 }
 
 template double globalGranularTemperature<2>(const ParticleStore<2>&);

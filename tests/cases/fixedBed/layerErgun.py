@@ -17,7 +17,7 @@ Measured/reference, each within its relative tolerance:
   first layer        <eps U_z> at its centres         against U                          (F)
   inlet/outlet       the two half cells' ratios       against each other                 (S)
   whole bed          p(inlet) - p(outlet)             against sum G_k dz                 (B)
-Defaults: H 0.2, L 0.06, F 0.05, S 0.02, B 0.05 (reasons in tests/CMakeLists.txt, where the
+Defaults: H 0.25, L 0.06, F 0.05, S 0.03, B 0.05 (reasons in tests/CMakeLists.txt, where the
 test calls it). Exit status 1 when one is off.
 """
 import argparse
@@ -65,7 +65,7 @@ def layer_gradient(eps_cells, U, d, rho, mu):
 
 def main():
     ap = argparse.ArgumentParser()
-    for name, default in (('half', 0.2), ('layer', 0.06), ('flux', 0.05), ('symmetry', 0.02), ('bed', 0.05)):
+    for name, default in (('half', 0.25), ('layer', 0.06), ('flux', 0.05), ('symmetry', 0.03), ('bed', 0.05)):
         ap.add_argument('--' + name, type=float, default=default)
     ap.add_argument('--print-only', action='store_true')
     a = ap.parse_args()

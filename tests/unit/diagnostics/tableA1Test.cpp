@@ -61,14 +61,15 @@ TEST(TableA1, FroudeIsKineticOverPotentialEnergyIn2DAtZeroMeanVelocity)
 // the changes between the first and last sample in the window over 2 s: W_drg = (22 - 12)/2
 // = 5 J/s, W_dsp = (8 - 2)/2 = 3 J/s; the energies are the means (2, 0.2, 11: E_tot = 13.2
 // J); E_pot,mf = weight x <h_mf> = 50 x 0.06 = 3 J; fr = 0.6/(9.81 x 0.12), frMf =
-// 0.6/(9.81 x (0.12 - 0.06)). Exact by hand; tolerance round-off.
+// 0.6/(9.81 x (0.12 - 0.06)); with E_tot^0 = 7 J the two columns that add rates (over
+// 1 s) to energies: 3/(5 + 7) and (3 + 13.2)/(11 - 3). Exact by hand; tolerance round-off.
 TEST(TableA1, WindowMeansAndRatesOfAHandSetSeries)
 {
     TableA1Window w(1.0, 0.06, 50.0, 0.0, 9.81);
-    w.add({0.5, 100, 100, 100, 0, 0, 100, 100});
-    w.add({1.0, 1.0, 0.1, 10.0, 12.0, 2.0, 0.3, 0.10});
-    w.add({2.0, 2.0, 0.2, 11.0, 16.0, 5.0, 0.6, 0.12});
-    w.add({3.0, 3.0, 0.3, 12.0, 22.0, 8.0, 0.9, 0.14});
+    w.add({0.5, 100, 100, 100, 0, 0, 100, 100, 7.0});
+    w.add({1.0, 1.0, 0.1, 10.0, 12.0, 2.0, 0.3, 0.10, 7.0});
+    w.add({2.0, 2.0, 0.2, 11.0, 16.0, 5.0, 0.6, 0.12, 7.0});
+    w.add({3.0, 3.0, 0.3, 12.0, 22.0, 8.0, 0.9, 0.14, 7.0});
     const TableA1Row r = w.row();
     EXPECT_EQ(r.samples, 3);
     EXPECT_NEAR(r.duration, 2.0, 1e-15);
@@ -84,6 +85,8 @@ TEST(TableA1, WindowMeansAndRatesOfAHandSetSeries)
     EXPECT_NEAR(r.E_kinRotToE_pot, 2.2/11.0, 1e-14);
     EXPECT_NEAR(r.E_pot_mf, 3.0, 1e-14);
     EXPECT_NEAR(r.E_kinRotToE_potMinusE_pot_mf, 2.2/8.0, 1e-14);
+    EXPECT_NEAR(r.W_dspToW_drgPlusE_tot0, 3.0/(5.0 + 7.0), 1e-14);         // E_tot^0 = 7 J
+    EXPECT_NEAR(r.W_dspPlusE_totToE_potMinusE_pot_mf, (3.0 + 13.2)/8.0, 1e-14);
     EXPECT_NEAR(r.theta, 0.6, 1e-14);
     EXPECT_NEAR(r.massCentre, 0.12, 1e-15);
     EXPECT_NEAR(r.fr, 0.6/(9.81*0.12), 1e-13);
@@ -116,4 +119,26 @@ TEST(TableA1, MinimumFluidizationMassCentreOfTable31Bed)
     const double Epotmf = N*1170*Vp*9.81*h;
     EXPECT_NEAR(Epotmf, 5.13e-3, 0.015*5.13e-3);    // Table A1's implied E_pot,mf
     EXPECT_NEAR(h, 0.0627, 0.015*0.0627);           // Table A1's implied <h_mf>
+}
+
+// Row chi, 1 bar of Table A1 through the window, to check the definitions against the
+// table's own columns: samples that hold the table's means (E_tot = 8.835 mJ, E_kin/E_tot
+// 7.75%, E_rot/E_tot 0.05%, W_drg 6.184 and W_dsp 6.176 mJ/s) and E_pot,mf = 5.11 mJ (from
+// the table, MinimumFluidizationMassCentreOfTable31Bed) must give its printed (E_kin +
+// E_rot)/E_pot = 8.45%, (E_kin + E_rot)/(E_pot - E_pot,mf) = 0.2273 and
+// (W_dsp + ...)/(E_pot - E_pot,mf) = 4.942; with E_tot^0 = 6.59 mJ, W_dsp,t/(W_drg,t +
+// E_tot^0) = 48.36%. Tolerance 1%: the table prints 3-4 digits, and E_pot,mf, E_tot^0
+// are inferred from it.
+TEST(TableA1, ReproducesRowChiOneBarFromItsOwnMeans)
+{
+    const double Etot = 8.835e-3, Ekin = 0.0775*Etot, Erot = 0.0005*Etot, Epot = Etot - Ekin - Erot;
+    const double Mg = 0.0821811, hmf = 5.11e-3/Mg;
+    TableA1Window w(0, hmf, Mg, 0, 9.81);
+    w.add({0.0, Ekin, Erot, Epot, 0.0, 0.0, 0, Epot/Mg, 6.59e-3});
+    w.add({1.0, Ekin, Erot, Epot, 6.184e-3, 6.176e-3, 0, Epot/Mg, 6.59e-3});
+    const TableA1Row r = w.row();
+    EXPECT_NEAR(r.E_kinRotToE_pot, 0.0845, 0.01*0.0845);
+    EXPECT_NEAR(r.E_kinRotToE_potMinusE_pot_mf, 0.2273, 0.01*0.2273);
+    EXPECT_NEAR(r.W_dspPlusE_totToE_potMinusE_pot_mf, 4.942, 0.01*4.942);
+    EXPECT_NEAR(r.W_dspToW_drgPlusE_tot0, 0.4836, 0.01*0.4836);
 }

@@ -18,6 +18,7 @@ struct TableA1Sample
     double dissipated = 0;      // E_dsp since the same origin (eqs. 2.27-2.29)
     double thetaGlobal = 0;     // globalGranularTemperature()
     double massCentre = 0;      // <h>, eq. 3.8, above the floor
+    double initialTotal = 0;    // E_tot^0, eq. 2.63
 };
 
 //- The columns of Table A1 over a window (SI units; the table prints mJ and mJ/s).
@@ -30,6 +31,10 @@ struct TableA1Row
     double E_kinRotToE_pot = 0;             // (E_kin + E_rot)/E_pot
     double E_pot_mf = 0;                    // M g (floor + <h_mf>), J
     double E_kinRotToE_potMinusE_pot_mf = 0;// (E_kin + E_rot)/(E_pot - E_pot,mf)
+    // the two columns that add a rate to an energy, as the table's values do, with the
+    // rates taken over 1 s (see tableA1.cpp):
+    double W_dspToW_drgPlusE_tot0 = 0;      // "W_dsp,t/(W_drg,t + E_tot^0)"
+    double W_dspPlusE_totToE_potMinusE_pot_mf = 0;  // "(W_dsp + E_kin + E_rot)/(E_pot - E_pot,mf)"
     double theta = 0;           // window mean of the global granular temperature, (m/s)^2
     double massCentre = 0;      // window mean of <h>, m
     double massCentreMf = 0;    // <h_mf>, m
@@ -67,7 +72,7 @@ public:
 private:
     double start_, massCentreMf_, weight_, floorPotential_, g_;
     double n_ = 0, t0_ = 0, t1_ = 0, input0_ = 0, input1_ = 0, dsp0_ = 0, dsp1_ = 0;
-    double sumKin_ = 0, sumRot_ = 0, sumPot_ = 0, sumTheta_ = 0, sumH_ = 0;
+    double sumKin_ = 0, sumRot_ = 0, sumPot_ = 0, sumTheta_ = 0, sumH_ = 0, initialTotal_ = 0;
 };
 
 } // namespace dpm

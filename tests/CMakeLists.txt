@@ -303,6 +303,12 @@ set_tests_properties(plotBedScript PROPERTIES LABELS unit)
 # with byte-identical particle state (every dataset, by name), gas fields and series rows.
 add_test(NAME hardSphereFoam.restartIdentity COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/restart/restartIdentity.sh)
 set_tests_properties(hardSphereFoam.restartIdentity PROPERTIES LABELS case ENVIRONMENT OMP_NUM_THREADS=1)
+# The same with the statistics starting after the restart (0.003 s): a state saved before
+# statisticsStartTime has no force-balance snapshot yet, and the restart stopped on its
+# missing forces (found in issue 9's runs); Table A1's window starts after the restart.
+add_test(NAME hardSphereFoam.restartBeforeStatistics
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/restart/restartIdentity.sh 0.003)
+set_tests_properties(hardSphereFoam.restartBeforeStatistics PROPERTIES LABELS case ENVIRONMENT OMP_NUM_THREADS=1)
 # Documentation: every dictionary keyword the readers accept (solvers/, and the drag laws'
 # coefficient lists in dpmLib/src/) is documented in docs/user/*.md; the self test proves
 # that the check fails when a reader gains an undocumented keyword.

@@ -111,7 +111,8 @@ void forceBalance<D>::restore(const dpm::StateSource& r)
     if (started.size() != 1) throw dpm::Error("state file " + r.path() + ": coupling.statisticsStarted is not a single value");
     started_ = started[0] != 0;
     const dpm::MomentumSnapshot like = dpm::momentumSnapshot(phase_.sim());
-    statisticsStart_ = getSnapshot(r, "coupling.statisticsSnapshot.", like);
+    // before statisticsStartTime the snapshot is the empty default, saved without forces
+    if (started_) statisticsStart_ = getSnapshot(r, "coupling.statisticsSnapshot.", like);
     last_ = getSnapshot(r, "coupling.lastSnapshot.", like);
 }
 

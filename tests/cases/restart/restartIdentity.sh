@@ -10,6 +10,9 @@
 # - the same rows in every postProcessing/*.dat series (the time column to 1e-12 s).
 # Both runs use the tutorial's own Allrun (./Allrun <endTime>) on copies of the case; the
 # restart is hardSphereFoam with startFrom latestTime set by foamDictionary on the copy.
+# Usage: restartIdentity.sh [statisticsStartTime]: with one, both copies start their
+# statistics (pressure drop, force balance, Table A1's window) there, e.g. 0.003: after
+# the restart, whose state then holds statistics not yet started.
 set -uo pipefail
 repo="$(cd "$(dirname "$0")/../../.." && pwd)"
 work="$(mktemp -d)"
@@ -25,6 +28,10 @@ for run in straight restarted; do
     cp -r "$repo/tutorials/bubblingBed" "$work/$run"
     (cd "$work/$run" && ./Allclean) > /dev/null 2>&1 || exit 1
     foamDictionary -entry writeInterval -set 0.002 "$work/$run/system/controlDict" > /dev/null || exit 1
+    if [ -n "${1:-}" ]; then
+        foamDictionary -entry coupling/statisticsStartTime -set "$1" "$work/$run/constant/dpmProperties" \
+            > /dev/null || exit 1
+    fi
 done
 allrun "$work/straight" 0.004
 allrun "$work/restarted" 0.002

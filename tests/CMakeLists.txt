@@ -22,6 +22,7 @@ set(DPM_UNIT_TESTS_FILES
     diagnostics/energyBudgetTest
     diagnostics/flowStructureTest
     diagnostics/momentumBudgetTest
+    diagnostics/tableA1Test
     io/particleOutputTest
     io/restartTest
 )
@@ -147,9 +148,6 @@ case_test(dpmRun.neighbourListCapacityTooSmall granularGas fail --keep-summary
     --log "neighbour list too small for the particles")
 
 # hardSphereFoam validation cases (tests/cases/<name>).
-# Ergun's pressure drop (Pa) of the column for the summary's mean void fraction, plus the gas's
-# own weight in the pores.
-set(ERGUN_DP "(s['domainMaxZ'] - s['domainMinZ'])*(ergun_gradient(s['meanVoidFraction'], s['superficialVelocity'], d, s['gasDensity'], mu) + s['gasDensity']*g*s['meanVoidFraction'])")
 # The gas density of eq. 2.43 at the case's operating pressure, exactly (the same formula).
 set(IDEAL_GAS "near(s['gasDensity'], ideal_gas_density(p0, M, T), 1e-12)")
 # A single 100 um sphere released in still air (0.25 s).
@@ -164,15 +162,37 @@ case_test(hardSphereFoam.terminalVelocity tests/cases/terminalVelocity ok
     --check "near(s['meanSlipVelocityZ'], s['terminalVelocity'], 1e-3)"
     # gas loss and particle gain are the same force summed twice: rounding (measured 5e-16)
     --check "less(s['maxMomentumExchangeRelativeError'], 1e-12)")
-# A frozen bed (periodic sideways) gives Ergun's pressure drop for its mean void fraction.
-# Within 2%: Ergun's law is for a uniform bed, and this random bed's cells differ (the
-# layered form the code writes, ergunFixedBed, with a layer's cells in parallel, lies 5%
-# above); measured +4e-6 at 1 bar and -1.2% at 21 bar, where the inertial term carries 94%.
+# A frozen bed (periodic sideways, cell form) against Ergun layer by layer
+# (cases/fixedBed/layerErgun.py): each layer's Ergun for its cells in parallel, the half
+# cells by inlet and outlet included, and the first layer's superficial velocity at its
+# cell centres. Issue 9: the inlet half cell carried the gas's weight alone (0.0145 Pa
+# against 2.29), the first layer's centres 0.40 m/s with 0.50 through them, which the mean
+# void fraction's Ergun (the test before, 2%) hid behind the looser end layers. Tolerances
+# (measured at the fix; 2.5 mm cells at 1 bar, 21 bar; 5 mm cells): the cell form
+# interpolates rAU between layers of different void fraction (design/coupling.md), which
+# costs the end layers most, the outlet's half cell too (its fixed-value treatment is
+# OpenFOAM's, unchanged): half cells 25% (inlet 0.83, 0.81, 0.94; outlet 0.82, 0.80,
+# 0.94), layers 6% (0.940-0.999), first layer's velocity 5% (+4.6%, +2.4% at 5 mm), whole
+# bed 5% (0.970, 0.969 at 5 mm); the inlet half cell is now treated as the outlet's: their
+# ratios within 3% (0.8%, 2.0%, 0.4%).
+set(LAYER_ERGUN "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cases/fixedBed/layerErgun.py")
 case_test(hardSphereFoam.fixedBedErgun1bar tests/cases/fixedBed ok
-    --check "${IDEAL_GAS}" --check "near(s['pressureDropLast'], ${ERGUN_DP}, 0.02)")
+    --set system/controlDict writeInterval 500 --run "${LAYER_ERGUN}" --check "${IDEAL_GAS}")
 case_test(hardSphereFoam.fixedBedErgun21bar tests/cases/fixedBed ok
     --set ${GASP} operatingPressure 21e5
-    --check "${IDEAL_GAS}" --check "near(s['pressureDropLast'], ${ERGUN_DP}, 0.02)")
+    --set system/controlDict writeInterval 500 --run "${LAYER_ERGUN}" --check "${IDEAL_GAS}")
+# the issue's 5 mm cells (whole bed 0.887 of the layered Ergun before the fix, 0.969 after)
+case_test(hardSphereFoam.fixedBedLayers5mmCells tests/cases/fixedBed ok
+    --edit "s/(4 4 8)/(2 2 4)/" system/blockMeshDict
+    --set system/controlDict writeInterval 500 --run "${LAYER_ERGUN}")
+# A settling layer in a closed column of 1 x 1 x 25 cells, cell form (cases/closedColumn):
+# adjustPhi balanced fluxes that held eps g.Sf, unequal at floor and lid, and stopped with
+# "Continuity error cannot be removed by adjusting the outflow" in the first step (issue 9);
+# the body forces now come after it, as DPMFoam's. The run must reach its end time, and the
+# momentum exchange stay exact (rounding, measured 3.5e-15).
+case_test(hardSphereFoam.closedColumnCellForm tests/cases/closedColumn ok
+    --check "near(s['simulatedTime'], foam('system/controlDict', 'endTime'), 1e-12)"
+    --check "less(s['maxMomentumExchangeRelativeError'], 1e-12)")
 # Bad input to the coupled solver (blockMesh lists: sed, which foamDictionary cannot reach).
 case_test(hardSphereFoam.unknownDragLaw tests/cases/fixedBed fail
     --set ${P} coupling/dragModel stokesDrag
@@ -341,6 +361,12 @@ set_tests_properties(plotBedScript PROPERTIES LABELS unit)
 # with byte-identical particle state (every dataset, by name), gas fields and series rows.
 add_test(NAME hardSphereFoam.restartIdentity COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/restart/restartIdentity.sh)
 set_tests_properties(hardSphereFoam.restartIdentity PROPERTIES LABELS case ENVIRONMENT OMP_NUM_THREADS=1)
+# The same with the statistics starting after the restart (0.003 s): a state saved before
+# statisticsStartTime has no force-balance snapshot yet, and the restart stopped on its
+# missing forces (found in issue 9's runs); Table A1's window starts after the restart.
+add_test(NAME hardSphereFoam.restartBeforeStatistics
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/restart/restartIdentity.sh 0.003)
+set_tests_properties(hardSphereFoam.restartBeforeStatistics PROPERTIES LABELS case ENVIRONMENT OMP_NUM_THREADS=1)
 # Documentation: every dictionary keyword the readers accept (solvers/, and the drag laws'
 # coefficient lists in dpmLib/src/) is documented in docs/user/*.md; the self test proves
 # that the check fails when a reader gains an undocumented keyword.

@@ -59,6 +59,34 @@ void SoftSphereModel<D>::checkOverlap(double delta, double diameter, long a, lon
     throw Error(os.str());
 }
 
+namespace {
+
+//- The Cundall-Strack tangential force of a contact: its spring xi turned into the tangent
+//  plane and stretched by the tangential velocity over `acting`, limited to mu F_n; what a
+//  slide takes from the spring goes to `slid`.
+template<int D>
+Vec<D> tangentialForce(const ContactLaw& law, std::array<double, 3>& spring, const Vec<D>& n, const Vec<D>& vrel,
+                       double vn, double fn, double acting, double& slid)
+{
+    Vec<D> xi;
+    for (int d = 0; d < D; ++d) xi[d] = spring[d];
+    xi -= xi.dot(n)*n;                                  // the spring turns with the contact
+    xi += (vrel - vn*n)*acting;
+    Vec<D> ft = -law.kt()*xi;
+    const double limit = law.mu*std::max(fn, 0.0), ftNorm = ft.norm();
+    if (ftNorm > limit)                                 // Coulomb: slide, the spring gives up energy
+    {
+        const double scale = ftNorm > 0 ? limit/ftNorm : 0.0;
+        slid = 0.5*law.kt()*xi.squaredNorm()*(1.0 - scale*scale);
+        xi *= scale;
+        ft *= scale;
+    }
+    for (int d = 0; d < D; ++d) spring[d] = xi[d];
+    return ft;
+}
+
+} // namespace
+
 template<int D>
 typename SoftSphereModel<D>::PairResult SoftSphereModel<D>::pairForce(PairContact& c, double acting) const
 {
@@ -86,20 +114,7 @@ typename SoftSphereModel<D>::PairResult SoftSphereModel<D>::pairForce(PairContac
     Vec<D> f = fn*n;
     if (p_.rotating && pp_.mu > 0)
     {
-        Vec<D> xi;
-        for (int d = 0; d < D; ++d) xi[d] = c.xi[d];
-        xi -= xi.dot(n)*n;                                  // the spring turns with the contact
-        xi += (vrel - vn*n)*acting;
-        Vec<D> ft = -pp_.kt()*xi;
-        const double limit = pp_.mu*std::max(fn, 0.0), ftNorm = ft.norm();
-        if (ftNorm > limit)                                 // Coulomb: slide, the spring gives up energy
-        {
-            const double scale = ftNorm > 0 ? limit/ftNorm : 0.0;
-            out.tangential = 0.5*pp_.kt()*xi.squaredNorm()*(1.0 - scale*scale);
-            xi *= scale;
-            ft *= scale;
-        }
-        for (int d = 0; d < D; ++d) c.xi[d] = xi[d];
+        const Vec<D> ft = tangentialForce(pp_, c.xi, n, vrel, vn, fn, acting, out.tangential);
         f += ft;
         const AngVec<D> nf = crossNJ<D>(n, ft);
         for (int k = 0; k < rotationComponents<D>; ++k) out.nf[k] = nf[k];
@@ -151,20 +166,9 @@ void SoftSphereModel<D>::wallForce(std::size_t i, int w, double acting)
     Vec<D> f = fn*n;
     if (p_.rotating && pw_.mu > 0)
     {
-        Vec<D> xi;
-        for (int d = 0; d < D; ++d) xi[d] = wallXi_[w][i][d];
-        xi -= xi.dot(n)*n;
-        xi += (vrel - vn*n)*acting;
-        Vec<D> ft = -pw_.kt()*xi;
-        const double limit = pw_.mu*std::max(fn, 0.0), ftNorm = ft.norm();
-        if (ftNorm > limit)
-        {
-            const double scale = ftNorm > 0 ? limit/ftNorm : 0.0;
-            stats_.dissipation.wallTangential += 0.5*pw_.kt()*xi.squaredNorm()*(1.0 - scale*scale);
-            xi *= scale;
-            ft *= scale;
-        }
-        for (int d = 0; d < D; ++d) wallXi_[w][i][d] = xi[d];
+        double slid = 0;
+        const Vec<D> ft = tangentialForce(pw_, wallXi_[w][i], n, vrel, vn, fn, acting, slid);
+        stats_.dissipation.wallTangential += slid;
         f += ft;
         const AngVec<D> nf = crossNJ<D>(n, ft);
         for (int k = 0; k < rotationComponents<D>; ++k) T_[k][i] -= R*nf[k];

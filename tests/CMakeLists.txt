@@ -367,6 +367,10 @@ set_tests_properties(hardSphereFoam.restartIdentity PROPERTIES LABELS case ENVIR
 add_test(NAME hardSphereFoam.restartBeforeStatistics
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/restart/restartIdentity.sh 0.003)
 set_tests_properties(hardSphereFoam.restartBeforeStatistics PROPERTIES LABELS case ENVIRONMENT OMP_NUM_THREADS=1)
+# A state of format version 0 (positional arrays, the build of commit 99c97f2) loads: the
+# restart from its shipped 0.01 s directory reaches that build's own 0.02 s bit for bit.
+add_test(NAME hardSphereFoam.restartStateVersion0 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/restart/stateVersion0.sh)
+set_tests_properties(hardSphereFoam.restartStateVersion0 PROPERTIES LABELS case ENVIRONMENT OMP_NUM_THREADS=1)
 # Documentation: every dictionary keyword the readers accept (solvers/, and the drag laws'
 # coefficient lists in dpmLib/src/) is documented in docs/user/*.md; the self test proves
 # that the check fails when a reader gains an undocumented keyword.

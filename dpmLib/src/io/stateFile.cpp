@@ -2,6 +2,7 @@
 #include "dpm/io/stateFile.hpp"
 #include "dpm/core/error.hpp"
 #include "hdf5Support.hpp"
+#include "stateVersion0.hpp"
 
 #include <cstdio>
 
@@ -84,7 +85,7 @@ StateReader::StateReader(std::string path) : path_(std::move(path)), file_(std::
     QuietHdf5 quiet;
     file_->id = H5Fopen(path_.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
     if (file_->id < 0) throw Error("cannot open state file " + path_ + hdf5Reason());
-    if (has("format.version"))
+    if (inFile("format.version"))
     {
         const std::vector<std::int64_t> v = ints("format.version");
         if (v.size() != 1) throw Error("state file " + path_ + ": format.version is not a single value");
@@ -94,23 +95,28 @@ StateReader::StateReader(std::string path) : path_(std::move(path)), file_(std::
         throw Error("state file " + path_ + " has format version " + std::to_string(version_)
                     + "; this build reads versions 0 to " + std::to_string(stateFormatVersion)
                     + " (written by a newer hardSphereFoam)");
+    if (version_ == 0) translateVersion0(*this, translated_, notes_);
 }
 
 StateReader::~StateReader() { if (file_->id >= 0) H5Fclose(file_->id); }
 
-bool StateReader::has(const std::string& name) const
+bool StateReader::inFile(const std::string& name) const
 {
     QuietHdf5 quiet;
     return H5Lexists(file_->id, name.c_str(), H5P_DEFAULT) > 0;
 }
 
+bool StateReader::has(const std::string& name) const { return translated_.has(name) || inFile(name); }
+
 std::vector<double> StateReader::get(const std::string& name) const
 {
+    if (translated_.has(name)) return translated_.get(name);
     return readArray<double>(file_->id, name, H5T_NATIVE_DOUBLE, path_);
 }
 
 std::vector<std::int64_t> StateReader::ints(const std::string& name) const
 {
+    if (translated_.has(name)) return translated_.ints(name);
     return readArray<std::int64_t>(file_->id, name, H5T_NATIVE_INT64, path_);
 }
 

@@ -41,6 +41,7 @@ void dpmCouplingOf<D>::restoreState()
     try
     {
         const dpm::StateReader r(stateFile());
+        for (const std::string& note : r.notes()) Info<< "Restart: " << note.c_str() << endl;
         // the state must belong to this directory and case: its particles (until particle
         // outflow exists the number never changes) and its time
         const std::size_t saved = r.get("sim.radius").size(), filled = phase_.sim().particles().size();

@@ -212,33 +212,6 @@ TEST(SoftSphere, EnergyClosesToTheIntegratorErrorSecondOrder)
     EXPECT_LT(coarse/fine, 6.0);
 }
 
-namespace {
-
-//- Named arrays in memory, for a restart without files.
-struct MemoryState final : StateSink, StateSource
-{
-    std::map<std::string, std::vector<double>> reals;
-    std::map<std::string, std::vector<std::int64_t>> ints_;
-    std::string where = "memory";
-    using StateSink::put;
-    void put(const std::string& n, const std::vector<double>& v) override { reals[n] = v; }
-    void putInts(const std::string& n, const std::vector<std::int64_t>& v) override { ints_[n] = v; }
-    bool has(const std::string& n) const override { return reals.count(n) || ints_.count(n); }
-    std::vector<double> get(const std::string& n) const override
-    {
-        if (!reals.count(n)) throw Error("memory state has no entry " + n);
-        return reals.at(n);
-    }
-    std::vector<std::int64_t> ints(const std::string& n) const override
-    {
-        if (!ints_.count(n)) throw Error("memory state has no entry " + n);
-        return ints_.at(n);
-    }
-    const std::string& path() const override { return where; }
-};
-
-} // namespace
-
 // A restart in the middle of a settling bed (contacts and their tangential springs alive)
 // continues bit-identically: positions, velocities and spins equal after 200 more steps.
 TEST(SoftSphere, RestartIsBitIdentical)

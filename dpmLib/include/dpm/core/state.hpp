@@ -1,7 +1,9 @@
 // Restart state as named arrays: what a model, a diagnostic or a coupling saves and restores.
 #pragma once
 #include <cstdint>
+#include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace dpm {
@@ -30,6 +32,26 @@ public:
     virtual const std::string& path() const = 0;
     //- A one-value entry; a dpm::Error if it holds another number of values.
     double scalar(const std::string& name) const;
+};
+
+//- Named arrays in memory: a restart without files (tests), or the entries a state file
+//  of an older format version is translated into (io/stateFile.hpp).
+class MemoryState final : public StateSink, public StateSource
+{
+public:
+    explicit MemoryState(std::string where = "memory") : where_(std::move(where)) {}
+    using StateSink::put;
+    void put(const std::string& name, const std::vector<double>& values) override { reals_[name] = values; }
+    void putInts(const std::string& name, const std::vector<std::int64_t>& values) override { ints_[name] = values; }
+    bool has(const std::string& name) const override { return reals_.count(name) || ints_.count(name); }
+    std::vector<double> get(const std::string& name) const override;
+    std::vector<std::int64_t> ints(const std::string& name) const override;
+    const std::string& path() const override { return where_; }
+
+private:
+    std::string where_;
+    std::map<std::string, std::vector<double>> reals_;
+    std::map<std::string, std::vector<std::int64_t>> ints_;
 };
 
 //- Entries, a list of (name, pointer to a double): each saved as prefix + name.

@@ -10,8 +10,8 @@
 namespace dpm {
 
 //- The format of the state files written now, saved as the entry format.version. 0: the
-//  files written before the entry existed (they load as before); a file of a later
-//  version than this build reads is refused by name.
+//  files written before the entry existed (they load: io/stateVersion0.cpp reads their
+//  positional arrays by name); a file of a later version than this build reads is refused.
 constexpr std::int64_t stateFormatVersion = 1;
 
 //- Collects named arrays and writes them (bit-exact, little-endian IEEE doubles and
@@ -36,6 +36,8 @@ private:
 };
 
 //- Reads the arrays of a StateWriter's file; a missing name is a dpm::Error naming it.
+//  A file of an older format version is read through its translation to the current
+//  names (notes() says what the translation chose).
 class StateReader final : public StateSource
 {
 public:
@@ -49,12 +51,17 @@ public:
     const std::string& path() const override { return path_; }
     //- format.version of the file (0 for files written before it existed).
     std::int64_t formatVersion() const { return version_; }
+    //- What reading an older format chose (for the log); empty for the current format.
+    const std::vector<std::string>& notes() const { return notes_; }
 
 private:
+    bool inFile(const std::string& name) const;
     struct File;
     std::string path_;
     std::unique_ptr<File> file_;
     std::int64_t version_ = 0;
+    MemoryState translated_;
+    std::vector<std::string> notes_;
 };
 
 } // namespace dpm

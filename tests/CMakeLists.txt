@@ -61,6 +61,15 @@ function(case_test name)
     set_tests_properties(${name} PROPERTIES LABELS case ENVIRONMENT OMP_NUM_THREADS=1)
 endfunction()
 
+# Long checks (developed beds, soaks: minutes to an hour) run only with HSF_LONG=1
+# (tests/cases/longTest.sh); otherwise ctest reports them as skipped.
+set(LONG ${CMAKE_CURRENT_SOURCE_DIR}/cases/longTest.sh)
+function(long_test name timeout)
+    add_test(NAME ${name} COMMAND ${LONG} ${ARGN})
+    set_tests_properties(${name} PROPERTIES LABELS long SKIP_RETURN_CODE 77 TIMEOUT ${timeout}
+                         ENVIRONMENT OMP_NUM_THREADS=1)
+endfunction()
+
 set(P constant/dpmProperties)
 set(GASP constant/gasProperties)
 # Elastic periodic gas (granularGas, 0.2 s).
@@ -278,6 +287,19 @@ case_test(hardSphereFoam.idealGasExpansion tests/cases/idealGasBed ok
     # constant density would fail it; the density at the outlet is eq. 2.43's
     --check "s['inletPressureAbsolute']/s['outletPressureAbsolute'] - 1 > 1000*1e-5 and s['densityModel'] == 'idealGas'"
     --check "${IDEAL_GAS}")
+# The developed soft-sphere bubbling bed (issue 12): 2.5 s with softSphere (maxOverlap 0.02
+# at 1 m/s: kn 727 N/m, 34 sub-steps per DT), statistics over 1-2.5 s. The bed's weight is
+# carried by the gas: dp/W within 3% of 1 (the hard-sphere bed: 0.977, the side walls carry
+# 2.3% through wall friction, docs/validation.md); the momentum exchange exact every step;
+# the overlaps below the overlap limit's tenth. About 40 minutes on one core.
+long_test(hardSphereFoam.bubblingBedSoftSphereDeveloped 7200 ${CASE} bubblingBed ok --args 2.5
+    --set ${P} particleModel softSphere
+    --set ${P} softSphereCoeffs {}
+    --set ${P} softSphereCoeffs/maxOverlap 0.02
+    --set ${P} coupling/statisticsStartTime 1
+    --check "between(0.97, s['pressureDropToWeightRatio'], 1.03)"
+    --check "less(s['maxMomentumExchangeRelativeError'], 1e-12)"
+    --check "less(s['model_maxOverlapFraction'], 0.05)")
 case_test(hardSphereFoam.idealGasNeedsFaceMomentum bubblingBed fail
     --set system/fvSolution PIMPLE/faceMomentum no
     --set ${GASP} densityModel idealGas

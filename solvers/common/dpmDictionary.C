@@ -43,8 +43,36 @@ void readSoftSphere(const dictionary& dict, dpm::SoftSphereSettings& s)
 {
     dpmDictionary::checkKeywords
     (
-        dict, {"kn", "maxOverlap", "impactVelocity", "stepsPerContact", "tangentialStiffnessRatio", "overlapLimit"}
+        dict,
+        {
+            "kn", "maxOverlap", "impactVelocity", "stepsPerContact", "tangentialStiffnessRatio", "overlapLimit",
+            "normalLaw", "youngsModulus", "poissonRatio"
+        }
     );
+    s.normalLaw = dict.getOrDefault<word>("normalLaw", word(s.normalLaw));
+    if (s.normalLaw != "linear" && s.normalLaw != "hertz")
+    {
+        FatalIOErrorInFunction(dict)
+            << "Unknown normalLaw " << s.normalLaw << " in " << dict.name() << "; valid: linear, hertz"
+            << exit(FatalIOError);
+    }
+    const bool hertz = s.normalLaw == "hertz";
+    for (const word& k : hertz ? wordList{"kn", "maxOverlap"} : wordList{"youngsModulus", "poissonRatio"})
+    {
+        if (dict.found(k))
+        {
+            FatalIOErrorInFunction(dict)
+                << k << " in " << dict.name() << " does not apply to normalLaw " << s.normalLaw
+                << (hertz ? ": the Hertz law's stiffness comes from youngsModulus and poissonRatio"
+                          : ": set normalLaw hertz for them")
+                << exit(FatalIOError);
+        }
+    }
+    if (hertz)
+    {
+        s.youngsModulus = readInRange(dict, "youngsModulus", SMALL, 1e15, s.youngsModulus, true);
+        s.poissonRatio = readInRange(dict, "poissonRatio", 0, 0.4999, s.poissonRatio, false);
+    }
     s.kn = readInRange(dict, "kn", 0, GREAT, s.kn, false);
     s.maxOverlap = readInRange(dict, "maxOverlap", SMALL, 0.5, s.maxOverlap, false);
     s.impactVelocity = readInRange(dict, "impactVelocity", SMALL, GREAT, s.impactVelocity, false);

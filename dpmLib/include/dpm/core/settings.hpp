@@ -58,6 +58,9 @@ struct SoftSphereSettings
     int stepsPerContact = 20;       // sub-step = shortest contact time / this
     double tangentialStiffnessRatio = 0;    // kt/kn; 0: from beta0 (see contactLaw.hpp)
     double overlapLimit = 0.1;      // stop when an overlap exceeds this fraction of a diameter
+    std::string normalLaw = "linear";   // linear (kn) or hertz (youngsModulus, poissonRatio)
+    double youngsModulus = 0;       // hertz: E of particles and walls (Pa)
+    double poissonRatio = 0.3;      // hertz: nu
 };
 
 struct Settings

@@ -30,14 +30,23 @@ SoftSphereModel<D>::SoftSphereModel(ParticleStore<D>& particles, const Settings&
                     " kn, tangentialStiffnessRatio >= 0 (0: derived)");
     const Species& sp0 = s.species[0];
     const double m0 = sp0.density*sphereVolumeOfRadius(sp0.radius);
-    const double kn = ss.kn > 0 ? ss.kn : stiffnessForOverlap(m0, 2*sp0.radius, ss.impactVelocity, ss.maxOverlap);
-    pp_ = ContactLaw(kn, s.particleParticle, ss.tangentialStiffnessRatio);
-    pw_ = ContactLaw(kn, s.particleWall, ss.tangentialStiffnessRatio);
+    if (normalLawByName(ss.normalLaw) == NormalLaw::hertz)
+    {
+        pp_ = ContactLaw::hertz(ss.youngsModulus, ss.poissonRatio, s.particleParticle, ss.tangentialStiffnessRatio);
+        pw_ = ContactLaw::hertz(ss.youngsModulus, ss.poissonRatio, s.particleWall, ss.tangentialStiffnessRatio);
+    }
+    else
+    {
+        const double kn = ss.kn > 0 ? ss.kn : stiffnessForOverlap(m0, 2*sp0.radius, ss.impactVelocity, ss.maxOverlap);
+        pp_ = ContactLaw(kn, s.particleParticle, ss.tangentialStiffnessRatio);
+        pw_ = ContactLaw(kn, s.particleWall, ss.tangentialStiffnessRatio);
+    }
+    // the shortest contact (Hertz: at impactVelocity; faster impacts are shorter as v^-1/5)
     tc_ = 1e300;
     for (const Species& sp : s.species)
     {
-        const double m = sp.density*sphereVolumeOfRadius(sp.radius);
-        tc_ = std::min({tc_, pp_.contactTime(0.5*m), pw_.contactTime(m)});
+        const double m = sp.density*sphereVolumeOfRadius(sp.radius), v = ss.impactVelocity;
+        tc_ = std::min({tc_, pp_.contactTime(0.5*m, 0.5*sp.radius, v), pw_.contactTime(m, sp.radius, v)});
     }
     const long n = std::max(1L, static_cast<long>(std::ceil(s.deltaT/(tc_/ss.stepsPerContact))));
     dt_ = s.deltaT/n;
@@ -55,33 +64,36 @@ void SoftSphereModel<D>::checkOverlap(double delta, double diameter, long a, lon
     std::ostringstream os;
     os << "softSphere: " << what << " overlap by " << delta/diameter << " of a diameter at t = " << time_
        << " s, above overlapLimit " << s_.softSphere.overlapLimit << ": the contacts are too soft for the"
-       << " impacts (normal stiffness kn = " << pp_.kn << " N/m); raise kn or lower maxOverlap in softSphereCoeffs";
+       << " impacts (normal stiffness " << equivalentStiffness() << " N/m); "
+       << (pp_.law == NormalLaw::hertz ? "raise youngsModulus" : "raise kn or lower maxOverlap") << " in softSphereCoeffs";
     throw Error(os.str());
 }
 
 namespace {
 
-//- The Cundall-Strack tangential force of a contact: its spring xi turned into the tangent
+//- The Cundall-Strack tangential force of a contact: its spring turned into the tangent
 //  plane and stretched by the tangential velocity over `acting`, limited to mu F_n; what a
-//  slide takes from the spring goes to `slid`.
+//  slide takes from the spring goes to `slid`. The spring holds q = g xi, g =
+//  law.springScale(kt) (contactLaw.hpp): force -kt xi, energy kt xi^2/2.
 template<int D>
-Vec<D> tangentialForce(const ContactLaw& law, std::array<double, 3>& spring, const Vec<D>& n, const Vec<D>& vrel,
-                       double vn, double fn, double acting, double& slid)
+Vec<D> tangentialForce(const ContactLaw& law, double kt, std::array<double, 3>& spring, const Vec<D>& n,
+                       const Vec<D>& vrel, double vn, double fn, double acting, double& slid)
 {
-    Vec<D> xi;
-    for (int d = 0; d < D; ++d) xi[d] = spring[d];
-    xi -= xi.dot(n)*n;                                  // the spring turns with the contact
-    xi += (vrel - vn*n)*acting;
-    Vec<D> ft = -law.kt()*xi;
+    const double g = law.springScale(kt);
+    Vec<D> q;
+    for (int d = 0; d < D; ++d) q[d] = spring[d];
+    q -= q.dot(n)*n;                                    // the spring turns with the contact
+    q += g*(vrel - vn*n)*acting;
+    Vec<D> ft = -(kt/g)*q;
     const double limit = law.mu*std::max(fn, 0.0), ftNorm = ft.norm();
     if (ftNorm > limit)                                 // Coulomb: slide, the spring gives up energy
     {
         const double scale = ftNorm > 0 ? limit/ftNorm : 0.0;
-        slid = 0.5*law.kt()*xi.squaredNorm()*(1.0 - scale*scale);
-        xi *= scale;
+        slid = 0.5*(kt/(g*g))*q.squaredNorm()*(1.0 - scale*scale);
+        q *= scale;
         ft *= scale;
     }
-    for (int d = 0; d < D; ++d) spring[d] = xi[d];
+    for (int d = 0; d < D; ++d) spring[d] = q[d];
     return ft;
 }
 
@@ -108,13 +120,15 @@ typename SoftSphereModel<D>::PairResult SoftSphereModel<D>::pairForce(PairContac
     if (p_.rotating)
         for (int k = 0; k < rotationComponents<D>; ++k) spin[k] = Ri*wAt_[k][i] + Rj*wAt_[k][j];
     if (p_.rotating) vrel -= crossWN<D>(spin, n);
-    const double vn = vrel.dot(n), gamma = pp_.dampingCoefficient(mEff);
-    const double fn = pp_.kn*delta - gamma*vn;
-    out.normal = gamma*vn*vn*acting;
+    const double vn = vrel.dot(n);
+    const ContactLaw::Normal normal = pp_.normal(delta, vn, mEff, Ri*Rj/(Ri + Rj));
+    const double fn = normal.force;
+    out.normal = normal.damping*vn*vn*acting;
     Vec<D> f = fn*n;
     if (p_.rotating && pp_.mu > 0)
     {
-        const Vec<D> ft = tangentialForce(pp_, c.xi, n, vrel, vn, fn, acting, out.tangential);
+        const Vec<D> ft = tangentialForce(pp_, pp_.ktOverKn*normal.stiffness, c.xi, n, vrel, vn, fn, acting,
+                                          out.tangential);
         f += ft;
         const AngVec<D> nf = crossNJ<D>(n, ft);
         for (int k = 0; k < rotationComponents<D>; ++k) out.nf[k] = nf[k];
@@ -160,14 +174,16 @@ void SoftSphereModel<D>::wallForce(std::size_t i, int w, double acting)
     if (p_.rotating)
         for (int k = 0; k < rotationComponents<D>; ++k) spin[k] = R*wAt_[k][i];
     if (p_.rotating) vrel -= crossWN<D>(spin, n);
-    const double vn = vrel.dot(n), gamma = pw_.dampingCoefficient(p_.mass[i]);
-    const double fn = pw_.kn*delta - gamma*vn;
-    stats_.dissipation.wallNormal += gamma*vn*vn*acting;
+    const double vn = vrel.dot(n);
+    const ContactLaw::Normal normal = pw_.normal(delta, vn, p_.mass[i], R);
+    const double fn = normal.force;
+    stats_.dissipation.wallNormal += normal.damping*vn*vn*acting;
     Vec<D> f = fn*n;
     if (p_.rotating && pw_.mu > 0)
     {
         double slid = 0;
-        const Vec<D> ft = tangentialForce(pw_, wallXi_[w][i], n, vrel, vn, fn, acting, slid);
+        const Vec<D> ft = tangentialForce(pw_, pw_.ktOverKn*normal.stiffness, wallXi_[w][i], n, vrel, vn, fn,
+                                          acting, slid);
         stats_.dissipation.wallTangential += slid;
         f += ft;
         const AngVec<D> nf = crossNJ<D>(n, ft);

@@ -1,6 +1,7 @@
 // The softSphere model's stored spring energy, its figures for log and summary, and its restart state.
 #include "dpm/models/softSphere/softSphereModel.hpp"
 #include "dpm/core/error.hpp"
+#include "dpm/core/geometry.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -11,7 +12,14 @@ template<int D>
 std::string SoftSphereModel<D>::description() const
 {
     std::ostringstream os;
-    os << "softSphere: kn = " << pp_.kn << " N/m, kt/kn = " << pp_.ktOverKn << " (particles), "
+    os << "softSphere: ";
+    if (pp_.law == NormalLaw::hertz)
+        os << "Hertz, E* = " << pp_.eStar << " Pa, damping alpha = " << pp_.alpha << " (particles), "
+           << pw_.alpha << " (walls), equivalent linear kn = " << equivalentStiffness() << " N/m at "
+           << s_.softSphere.impactVelocity << " m/s";
+    else
+        os << "kn = " << pp_.kn << " N/m";
+    os << ", kt/kn = " << pp_.ktOverKn << " (particles), "
        << pw_.ktOverKn << " (walls), shortest contact time " << tc_ << " s, sub-step " << dt_
        << " s (" << std::lround(s_.deltaT/dt_) << " per DT)";
     return os.str();
@@ -20,8 +28,20 @@ std::string SoftSphereModel<D>::description() const
 template<int D>
 std::vector<std::pair<std::string, double>> SoftSphereModel<D>::figures() const
 {
-    return {{"normalStiffness", pp_.kn}, {"contactTime", tc_}, {"subStep", dt_},
+    return {{"normalStiffness", equivalentStiffness()}, {"contactTime", tc_}, {"subStep", dt_},
             {"maxOverlapFraction", maxOverlap_}, {"subSteps", static_cast<double>(stats_.subSteps)}};
+}
+
+//- kn of the linear law, or Hertz's secant stiffness F_n/delta at the elastic maximum overlap
+//  of a head-on impact of two particles of the first species at impactVelocity.
+template<int D>
+double SoftSphereModel<D>::equivalentStiffness() const
+{
+    if (pp_.law == NormalLaw::linear) return pp_.kn;
+    const Species& sp = s_.species[0];
+    const double m = 0.5*sp.density*sphereVolumeOfRadius(sp.radius), r = 0.5*sp.radius;
+    const double delta = pp_.elasticMaxOverlap(m, r, s_.softSphere.impactVelocity);
+    return pp_.normal(delta, 0, m, r).force/delta;
 }
 
 template<int D>
@@ -36,7 +56,9 @@ double SoftSphereModel<D>::storedEnergy() const
         const double delta = p_.radius[c.i] + p_.radius[c.j] - std::sqrt(r2);
         double xi2 = 0;
         for (double x : c.xi) xi2 += x*x;
-        e += 0.5*pp_.kn*std::max(delta, 0.0)*std::max(delta, 0.0) + 0.5*pp_.kt()*xi2;
+        const double x = std::max(delta, 0.0), rEff = p_.radius[c.i]*p_.radius[c.j]/(p_.radius[c.i] + p_.radius[c.j]);
+        const double m = p_.mass[c.i]*p_.mass[c.j]/(p_.mass[c.i] + p_.mass[c.j]);
+        e += pp_.elasticEnergy(x, rEff) + pp_.springEnergy(pp_.ktOverKn*pp_.normal(x, 0, m, rEff).stiffness, xi2);
     }
     for (int w = 0; w < 2*D; ++w)
     {
@@ -47,7 +69,8 @@ double SoftSphereModel<D>::storedEnergy() const
             const double delta = std::max(p_.radius[i] - box_.wallDistance(w, p_.r[w/2][i]), 0.0);
             double xi2 = 0;
             for (double x : wallXi_[w][i]) xi2 += x*x;
-            e += 0.5*pw_.kn*delta*delta + 0.5*pw_.kt()*xi2;
+            const double R = p_.radius[i];
+            e += pw_.elasticEnergy(delta, R) + pw_.springEnergy(pw_.ktOverKn*pw_.normal(delta, 0, p_.mass[i], R).stiffness, xi2);
         }
     }
     return e;
@@ -131,6 +154,7 @@ void SoftSphereModel<D>::restore(const StateSource& r, const std::string& prefix
     template std::string SoftSphereModel<D>::description() const; \
     template std::vector<std::pair<std::string, double>> SoftSphereModel<D>::figures() const; \
     template double SoftSphereModel<D>::storedEnergy() const; \
+    template double SoftSphereModel<D>::equivalentStiffness() const; \
     template void SoftSphereModel<D>::save(StateSink&, const std::string&) const; \
     template void SoftSphereModel<D>::restore(const StateSource&, const std::string&, double);
 DPM_SOFT_SPHERE_STATE(2)

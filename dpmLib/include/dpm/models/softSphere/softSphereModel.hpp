@@ -1,4 +1,4 @@
-// The softSphere particle model: time-driven DEM (linear spring-dashpot, Cundall-Strack) sub-stepped within DT.
+// The softSphere particle model: time-driven DEM (linear or Hertz spring-dashpot, Cundall-Strack) sub-stepped within DT.
 #pragma once
 #include "dpm/core/box.hpp"
 #include "dpm/models/particleModel.hpp"
@@ -12,7 +12,7 @@
 namespace dpm {
 
 //- Within each DT (after the force kicks of eq. 2.34, as for hard spheres) the contact
-//  forces of contactLaw.hpp are integrated with velocity Verlet (kick-drift-kick) in
+//  forces of contactLaw.hpp (normalLaw linear or hertz) are integrated with velocity Verlet (kick-drift-kick) in
 //  sub-steps of the shortest contact time / stepsPerContact. Dissipation is what the
 //  dashpots take (gamma_n v_n^2 per unit time) and what Coulomb sliding removes from the
 //  tangential springs; the springs' energy is storedEnergy(); whatever else the energy
@@ -34,6 +34,8 @@ public:
     void restore(const StateSource& r, const std::string& prefix, double time) override;
     double subStep() const { return dt_; }
     double contactTime() const { return tc_; }
+    //- kn (linear) or the Hertz law's secant stiffness at impactVelocity's elastic overlap.
+    double equivalentStiffness() const;
 
 private:
     //- Contact forces and torques at the positions and velocities now; dissipation over

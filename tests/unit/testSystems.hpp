@@ -94,4 +94,26 @@ inline double enskogFrequency(const dpm::Settings& s, long N, double phi, double
     return (D == 2 ? 2.0*n*sigma : 4.0*n*sigma*sigma)*g*std::sqrt(M_PI*T);
 }
 
+//- The energy budget's closure (the integrator's error) of an inelastic (e 0.8) soft-sphere
+//  gas of 400 disks at phi 0.4 after 0.05 s (500 DT of 1e-4 s), relative to the energy the
+//  contacts dissipated, and that energy over the initial kinetic energy.
+struct SoftGasClosure { double closure = 0, cooled = 0; };
+
+inline SoftGasClosure softGasClosure(const dpm::SoftSphereSettings& ss, double mu)
+{
+    dpm::InitialFill fill;
+    dpm::Settings s = periodicGas(2, 400, 0.4, 1e-3, 0.8, mu, fill, 0.01);
+    s.particleModel = "softSphere";
+    s.softSphere = ss;
+    s.deltaT = 1e-4;
+    dpm::Simulation<2> sim = makeSimulation<2>(s, fill);
+    const auto e0 = sim.energies();
+    for (int k = 0; k < 500; ++k) sim.step();
+    const auto e1 = sim.energies();
+    const double dissipated = sim.stats().dissipation.total();
+    const double residual = (e1.kinetic + e1.rotational + e1.elastic + dissipated)
+                          - (e0.kinetic + e0.rotational + e0.elastic);
+    return {std::abs(residual)/dissipated, dissipated/e0.kinetic};
+}
+
 } // namespace dpmTest

@@ -119,22 +119,14 @@ TEST(HertzContact, EnergyBudgetClosesToTheIntegratorsError)
 {
     auto closure = [](int steps, double mu)
     {
-        InitialFill fill;
-        Settings s = periodicGas(2, 400, 0.4, 1e-3, 0.8, mu, fill, 0.01);
-        s.particleModel = "softSphere";
-        s.softSphere.normalLaw = "hertz";
-        s.softSphere.youngsModulus = 1e7;   // soft: contacts of tens of sub-steps within a DT
-        s.softSphere.stepsPerContact = steps;
-        s.softSphere.impactVelocity = 0.3;
-        s.deltaT = 1e-4;
-        Simulation<2> sim = makeSimulation<2>(s, fill);
-        const auto e0 = sim.energies();
-        for (int k = 0; k < 500; ++k) sim.step();
-        const auto e1 = sim.energies();
-        const double dissipated = sim.stats().dissipation.total();
-        EXPECT_GT(dissipated, 0.1*e0.kinetic);
-        return std::abs(e1.kinetic + e1.rotational + e1.elastic + dissipated - e0.kinetic - e0.rotational - e0.elastic)
-               /dissipated;
+        SoftSphereSettings ss;
+        ss.normalLaw = "hertz";
+        ss.youngsModulus = 1e7;                 // soft: contacts of tens of sub-steps within a DT
+        ss.stepsPerContact = steps;
+        ss.impactVelocity = 0.3;
+        const SoftGasClosure c = softGasClosure(ss, mu);
+        EXPECT_GT(c.cooled, 0.1);
+        return c.closure;
     };
     const double coarse = closure(20, 0), fine = closure(40, 0);
     EXPECT_LT(coarse, 0.05);

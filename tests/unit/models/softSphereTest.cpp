@@ -178,25 +178,16 @@ TEST(SoftSphere, SettlingBedRestsOnTheFloor)
 
 namespace {
 
-//- The energy budget's closure (the integrator's error) of an inelastic rough gas after
-//  0.05 s, relative to the dissipated energy, at `steps` sub-steps per contact.
+//- The energy budget's closure of an inelastic rough (mu 0.3) linear soft-sphere gas at
+//  `steps` sub-steps per contact (testSystems.hpp).
 double closureOfGas(int steps)
 {
-    InitialFill fill;
-    Settings s = periodicGas(2, 400, 0.4, 1e-3, 0.8, 0.3, fill, 0.01);
-    s.particleModel = "softSphere";
-    s.softSphere.stepsPerContact = steps;
-    s.softSphere.impactVelocity = 0.3;
-    s.deltaT = 1e-4;
-    Simulation<2> sim = makeSimulation<2>(s, fill);
-    const auto e0 = sim.energies();
-    for (int k = 0; k < 500; ++k) sim.step();
-    const auto e1 = sim.energies();
-    const double dissipated = sim.stats().dissipation.total();
-    const double residual = (e1.kinetic + e1.rotational + e1.elastic + dissipated)
-                          - (e0.kinetic + e0.rotational + e0.elastic);
-    EXPECT_GT(dissipated, 0.1*(e0.kinetic));     // the gas has cooled noticeably
-    return std::abs(residual)/dissipated;
+    SoftSphereSettings ss;
+    ss.stepsPerContact = steps;
+    ss.impactVelocity = 0.3;
+    const SoftGasClosure c = softGasClosure(ss, 0.3);
+    EXPECT_GT(c.cooled, 0.1);                    // the gas has cooled noticeably
+    return c.closure;
 }
 
 } // namespace

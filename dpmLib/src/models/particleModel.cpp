@@ -36,6 +36,13 @@ std::vector<std::string> particleModelNames()
     return names;
 }
 
+std::string savedParticleModel(const StateSource& r, const std::string& prefix)
+{
+    std::string saved;
+    for (const std::string& m : particleModelNames()) if (r.has(prefix + "model." + m)) saved = m;
+    return saved;
+}
+
 template<int D>
 std::unique_ptr<ParticleModel<D>> makeParticleModel(ParticleStore<D>& particles, const Settings& s,
                                                     double startTime)

@@ -182,8 +182,11 @@ std::int64_t singleInt(const StateSource& r, const std::string& name)
 template<int D>
 void Simulation<D>::restore(const StateSource& r, const std::string& prefix)
 {
-    if (!r.has(prefix + "model." + model_->type()))
-        throw Error("state file " + r.path() + " was not saved by particleModel " + model_->type());
+    const std::string saved = savedParticleModel(r, prefix);
+    if (!model_->restoresFrom(saved))
+        throw Error("state file " + r.path() + " was not saved by particleModel " + model_->type()
+                    + " (saved by particleModel " + (saved.empty() ? "none" : saved) + "), nor by one it continues"
+                    + (saved == "softSphere" ? ": soft contacts overlap, a hard-sphere engine cannot start from them" : ""));
     // a state of the other dimension: 2-D has r0, r1; 3-D also r2
     if (D == 2 ? r.has(prefix + "r2") : !r.has(prefix + "r2") && r.has(prefix + "r1"))
         throw Error("state file " + r.path() + " was saved by a " + (D == 2 ? "3" : "2")

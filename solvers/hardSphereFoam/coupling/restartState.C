@@ -42,6 +42,12 @@ void dpmCouplingOf<D>::restoreState()
     {
         const dpm::StateReader r(stateFile());
         for (const std::string& note : r.notes()) Info<< "Restart: " << note.c_str() << endl;
+        const std::string savedModel = dpm::savedParticleModel(r);
+        if (savedModel != phase_.sim().model().type())
+        {
+            Info<< "Restart: particleModel " << savedModel.c_str() << " saved this state; it continues as "
+                << phase_.sim().model().type().c_str() << " (contacts start afresh)" << endl;
+        }
         // the state must belong to this directory and case: its particles (until particle
         // outflow exists the number never changes) and its time
         const std::size_t saved = r.get("sim.radius").size(), filled = phase_.sim().particles().size();

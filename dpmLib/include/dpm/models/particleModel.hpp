@@ -39,10 +39,16 @@ public:
     virtual void save(StateSink& w, const std::string& prefix) const = 0;
     //- Take the saved state back; the particles are already restored, at `time`.
     virtual void restore(const StateSource& r, const std::string& prefix, double time) = 0;
+    //- Whether restore() also takes a state saved by the model named `savedType` (a
+    //  switch of model at a restart); every model takes its own.
+    virtual bool restoresFrom(const std::string& savedType) const { return savedType == type(); }
 };
 
 //- The models `particleModel` can name.
 std::vector<std::string> particleModelNames();
+
+//- The particleModel a state was saved by (its entry prefix + "model." + name), "" if none.
+std::string savedParticleModel(const StateSource& r, const std::string& prefix = "sim.");
 
 //- The model s.particleModel names, over `particles` (held by reference) from startTime;
 //  a dpm::Error listing the valid names if there is none of that name.

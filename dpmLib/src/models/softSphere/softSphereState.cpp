@@ -111,6 +111,16 @@ void SoftSphereModel<D>::restore(const StateSource& r, const std::string& prefix
     time_ = time;
     stats_.restore(r, prefix + "engine.");
     const std::size_t n = p_.size();
+    if (!r.has(prefix + "contact.pairs"))      // a hardSphere state: no contact yet
+    {
+        list_ = ContactList<D>();
+        for (auto& f : F_) f.assign(n, 0.0);
+        for (auto& t : T_) t.assign(p_.rotating ? n : 0, 0.0);
+        for (int w = 0; w < 2*D; ++w) { wallXi_[w].assign(n, {}); wallTouching_[w].assign(n, 0); }
+        maxOverlap_ = 0;
+        forcesValid_ = false;
+        return;
+    }
     auto array = [&](const std::string& name, std::size_t size)
     {
         std::vector<double> v = r.get(prefix + name);

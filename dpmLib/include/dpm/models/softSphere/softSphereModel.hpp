@@ -32,6 +32,11 @@ public:
     std::vector<std::pair<std::string, double>> figures() const override;
     void save(StateSink& w, const std::string& prefix) const override;
     void restore(const StateSource& r, const std::string& prefix, double time) override;
+    //- A hardSphere state too: its particles never overlap, so the contacts start afresh.
+    bool restoresFrom(const std::string& savedType) const override
+    {
+        return savedType == typeName || savedType == "hardSphere";
+    }
     double subStep() const { return dt_; }
     double contactTime() const { return tc_; }
     //- kn (linear) or the Hertz law's secant stiffness at impactVelocity's elastic overlap.

@@ -26,7 +26,7 @@ set(DPM_UNIT_TESTS_FILES
     io/particleOutputTest
     io/restartTest
 )
-list(APPEND DPM_UNIT_TESTS_ENGINE models/particleModelTest models/softSphereTest models/hertzContactTest)
+list(APPEND DPM_UNIT_TESTS_ENGINE models/particleModelTest models/softSphereTest models/hertzContactTest models/softSpherePackingTest)
 function(dpm_unit_test path library)
     get_filename_component(name ${path} NAME)
     add_executable(${name} unit/${path}.cpp)

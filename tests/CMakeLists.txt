@@ -290,8 +290,10 @@ case_test(hardSphereFoam.idealGasExpansion tests/cases/idealGasBed ok
 # The developed soft-sphere bubbling bed (issue 12): 2.5 s with softSphere (maxOverlap 0.02
 # at 1 m/s: kn 727 N/m, 34 sub-steps per DT), statistics over 1-2.5 s. The bed's weight is
 # carried by the gas: dp/W within 3% of 1 (the hard-sphere bed: 0.977, the side walls carry
-# 2.3% through wall friction, docs/validation.md); the momentum exchange exact every step;
-# the overlaps below the overlap limit's tenth. About 40 minutes on one core.
+# 2.3% through wall friction, docs/validation.md; measured 0.985 at 87be029); the momentum
+# exchange exact every step (measured 1.7e-14); the largest overlap below 0.08 d (measured
+# 0.047 d: bed impacts reach 2 m/s, where this kn gives 4%; overlapLimit 0.1 would stop
+# the run). About 40 minutes on one core (947 wall s per simulated second on a loaded machine).
 long_test(hardSphereFoam.bubblingBedSoftSphereDeveloped 7200 ${CASE} bubblingBed ok --args 2.5
     --set ${P} particleModel softSphere
     --set ${P} softSphereCoeffs {}
@@ -299,7 +301,7 @@ long_test(hardSphereFoam.bubblingBedSoftSphereDeveloped 7200 ${CASE} bubblingBed
     --set ${P} coupling/statisticsStartTime 1
     --check "between(0.97, s['pressureDropToWeightRatio'], 1.03)"
     --check "less(s['maxMomentumExchangeRelativeError'], 1e-12)"
-    --check "less(s['model_maxOverlapFraction'], 0.05)")
+    --check "less(s['model_maxOverlapFraction'], 0.08)")
 case_test(hardSphereFoam.idealGasNeedsFaceMomentum bubblingBed fail
     --set system/fvSolution PIMPLE/faceMomentum no
     --set ${GASP} densityModel idealGas

@@ -47,27 +47,45 @@ struct CellGrid
         return c;
     }
 
-    //- The distinct cells next to (and including) cell coordinates k.
-    std::vector<int> around(const Box<D>& box, const std::array<int, D>& k) const
+    //- The distinct cells next to (and including) cell coordinates k, appended to `cells`.
+    void around(const Box<D>& box, const std::array<int, D>& k, std::vector<int>& cells) const
     {
-        std::vector<int> cells{0};
+        const std::size_t first = cells.size();
+        cells.push_back(0);
         int stride = 1;
         for (int d = 0; d < D; ++d)
         {
-            std::vector<int> along;
+            std::array<int, 3> along{};
+            int nAlong = 0;
             for (int o = -1; o <= 1; ++o)
             {
                 int m = k[d] + o;
                 if (box.periodic[d]) m = (m + n[d]) % n[d];
                 else if (m < 0 || m >= n[d]) continue;
-                if (std::find(along.begin(), along.end(), m) == along.end()) along.push_back(m);
+                if (std::find(along.begin(), along.begin() + nAlong, m) == along.begin() + nAlong) along[nAlong++] = m;
             }
-            std::vector<int> grown;
-            for (int c : cells) for (int m : along) grown.push_back(c + m*stride);
-            cells.swap(grown);
+            const std::size_t last = cells.size();
+            for (std::size_t c = first; c < last; ++c)
+                for (int a = 1; a < nAlong; ++a) cells.push_back(cells[c] + along[a]*stride);
+            for (std::size_t c = first; c < last; ++c) cells[c] += along[0]*stride;
             stride *= n[d];
         }
-        return cells;
+    }
+
+    //- Every cell's neighbours (itself included), once: cells [start[c], start[c + 1]).
+    void neighbours(const Box<D>& box, std::vector<int>& start, std::vector<int>& cells) const
+    {
+        const int total = static_cast<int>(head.size());
+        start.assign(1, 0);
+        cells.clear();
+        for (int c = 0; c < total; ++c)
+        {
+            std::array<int, D> k{};
+            int rest = c;
+            for (int d = 0; d < D; ++d) { k[d] = rest % n[d]; rest /= n[d]; }
+            around(box, k, cells);
+            start.push_back(static_cast<int>(cells.size()));
+        }
     }
 };
 
@@ -80,15 +98,17 @@ void ContactList<D>::build(const ParticleStore<D>& p, const Box<D>& box, double 
     double rMax = 0;
     for (double R : p.radius) rMax = std::max(rMax, R);
     const CellGrid<D> grid(p, box, 2.0*rMax + skin);
+    std::vector<int> start, cells;
+    grid.neighbours(box, start, cells);
     std::vector<PairContact> fresh;
+    fresh.reserve(pairs_.size() + pairs_.size()/8 + 16);
     std::vector<int> partners;
     for (std::size_t i = 0; i < p.size(); ++i)
     {
-        std::array<int, D> k{};
-        for (int d = 0; d < D; ++d) k[d] = grid.coordinate(box, d, p.r[d][i]);
+        const int own = grid.cellOf(p, box, i);
         partners.clear();
-        for (int c : grid.around(box, k))
-            for (int j = grid.head[c]; j >= 0; j = grid.next[j])
+        for (int a = start[own]; a < start[own + 1]; ++a)
+            for (int j = grid.head[cells[a]]; j >= 0; j = grid.next[j])
             {
                 if (j <= static_cast<int>(i)) continue;
                 double r2 = 0;

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <sstream>
 
 namespace dpm {
 
@@ -65,7 +66,7 @@ template<int D>
 void VoidFractionProbes<D>::finish(Summary& s) const
 {
     if (cells_.empty() || samples_ == 0) return;
-    std::ofstream os(dir_ + "/voidFractionHistograms.dat");
+    std::ostringstream os;
     os << "# voidFraction";
     for (std::size_t k = 0; k < cells_.size(); ++k) os << " probe" << k;
     os << '\n' << std::setprecision(10);
@@ -75,6 +76,7 @@ void VoidFractionProbes<D>::finish(Summary& s) const
         for (std::size_t k = 0; k < cells_.size(); ++k) os << ' ' << counts_[k*bins_ + b]*bins_/samples_;
         os << '\n';
     }
+    writeFileAtomically(dir_ + "/voidFractionHistograms.dat", os.str());
     for (std::size_t k = 0; k < cells_.size(); ++k)
     {
         const double mean = sum_[k]/samples_;

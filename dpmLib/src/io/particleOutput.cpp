@@ -8,6 +8,7 @@
 #include <charconv>
 #include <cstdio>
 #include <fstream>
+#include "dpm/io/fileWrite.hpp"
 #include <iterator>
 #include <regex>
 #include <sstream>
@@ -141,12 +142,7 @@ void writeGrid(std::ostream& os, const std::string& h5, double time, std::size_t
 //- Replace `file` by `text` via file + ".tmp" and a rename.
 void writeTextAtomically(const fs::path& file, const std::string& text)
 {
-    const fs::path tmp = file.string() + ".tmp";
-    std::ofstream out(tmp);
-    out << text;
-    out.close();
-    if (!out) throw Error("cannot write " + tmp.string());
-    renameOver(tmp, file);
+    writeFileAtomically(file.string(), text);
 }
 
 const char* const indexName = "particles.xdmf";

@@ -1,10 +1,8 @@
 // JSON formatting and atomic writing of run summaries.
 #include "dpm/io/summary.hpp"
-#include "dpm/core/error.hpp"
+#include "dpm/io/fileWrite.hpp"
 
 #include <cmath>
-#include <cstdio>
-#include <fstream>
 #include <iomanip>
 #include <sstream>
 
@@ -43,13 +41,7 @@ std::string Summary::json() const
 
 void Summary::write(const std::string& path) const
 {
-    const std::string tmp = path + ".tmp";
-    {
-        std::ofstream f(tmp);
-        f << json();
-        if (!f) throw Error("cannot write " + tmp);
-    }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) throw Error("cannot rename " + tmp + " to " + path);
+    writeFileAtomically(path, json());
 }
 
 } // namespace dpm

@@ -1,14 +1,13 @@
 // Time-series files: header, rows, and truncation to the restart time.
 #include "dpm/io/timeSeries.hpp"
-#include "dpm/core/error.hpp"
-
+#include <fstream>
 #include <iomanip>
 #include <sstream>
 
 namespace dpm {
 
-std::ofstream openTimeSeries(const std::string& path, const std::vector<std::string>& columns,
-                             double restartTime)
+TimeSeriesFile openTimeSeries(const std::string& path, const std::vector<std::string>& columns,
+                              double restartTime)
 {
     std::string kept;
     if (restartTime >= 0)
@@ -23,27 +22,22 @@ std::ofstream openTimeSeries(const std::string& path, const std::vector<std::str
             if (header || ((is >> t) && t <= restartTime*(1 + 1e-12) + 1e-300)) kept += line + '\n';
         }
     }
-    std::ofstream os(path, std::ios::trunc);
-    if (!os) throw Error("cannot write " + path);
     if (kept.empty())
     {
-        os << '#';
-        for (const auto& c : columns) os << ' ' << c;
-        os << '\n';
+        kept = "#";
+        for (const auto& c : columns) kept += " " + c;
+        kept += '\n';
     }
-    else
-    {
-        os << kept;
-    }
-    os << std::setprecision(15);
-    return os;
+    return TimeSeriesFile(path, kept);
 }
 
-void writeTimeSeriesRow(std::ofstream& os, const std::vector<double>& values)
+void writeTimeSeriesRow(TimeSeriesFile& file, const std::vector<double>& values)
 {
+    std::ostringstream os;
+    os << std::setprecision(15);
     for (std::size_t k = 0; k < values.size(); ++k) os << (k ? " " : "") << values[k];
     os << '\n';
-    os.flush();
+    file.append(os.str());
 }
 
 } // namespace dpm

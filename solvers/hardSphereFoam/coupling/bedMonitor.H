@@ -8,6 +8,7 @@
 
 #include "dpm/core/state.hpp"
 #include "dpm/io/summary.hpp"
+#include "dpm/io/timeSeries.hpp"
 
 #include <fstream>
 
@@ -58,7 +59,7 @@ private:
     double bedVoidFraction_ = -1, uMfBed_ = 0, bedHeight_ = 0, uMfLayered_ = 0;
     std::vector<double> bedCellVoidFraction_;
     const double restartTime_;
-    std::ofstream file_;
+    dpm::TimeSeriesFile file_;
 };
 
 } // End namespace Foam

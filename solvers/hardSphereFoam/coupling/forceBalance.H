@@ -7,6 +7,7 @@
 
 #include "dpm/diagnostics/momentumBudget.hpp"
 #include "dpm/io/summary.hpp"
+#include "dpm/io/timeSeries.hpp"
 
 #include <fstream>
 
@@ -43,7 +44,7 @@ private:
     bool started_ = false;
     double cellPressureForce_ = 0;
     const double restartTime_;
-    std::ofstream file_;
+    dpm::TimeSeriesFile file_;
 };
 
 } // End namespace Foam

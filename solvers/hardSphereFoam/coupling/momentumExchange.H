@@ -9,6 +9,7 @@
 #include "dpm/core/state.hpp"
 #include "dpm/coupling/gridWeights.hpp"
 #include "dpm/io/summary.hpp"
+#include "dpm/io/timeSeries.hpp"
 
 #include <array>
 #include <fstream>
@@ -72,7 +73,7 @@ protected:
 
 private:
     const double restartTime_;
-    std::ofstream file_;
+    dpm::TimeSeriesFile file_;
 };
 
 } // End namespace Foam

@@ -7,6 +7,7 @@
 #include "dpm/diagnostics/probes.hpp"
 #include "dpm/models/simulation.hpp"
 #include "dpm/io/summary.hpp"
+#include "dpm/io/timeSeries.hpp"
 #include "dpm/diagnostics/tracers.hpp"
 #include "dpm/diagnostics/tableA1.hpp"
 
@@ -74,7 +75,7 @@ private:
     std::unique_ptr<ParticleSeries> series_;
     std::unique_ptr<VoidFractionProbes<D>> probes_;
     std::unique_ptr<Tracers<D>> tracers_;
-    std::ofstream energyFile_, flowFile_;
+    TimeSeriesFile energyFile_, flowFile_;
     double nextSample_ = 0, lastSampleTime_ = 0, maxClosure_ = 0;
     long long lastParticleCollisions_ = 0;
     FlowStructure startFlow_, lastFlow_;

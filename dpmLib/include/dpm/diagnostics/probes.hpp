@@ -4,6 +4,7 @@
 #include "dpm/coupling/fluidGrid.hpp"
 #include "dpm/core/state.hpp"
 #include "dpm/io/summary.hpp"
+#include "dpm/io/timeSeries.hpp"
 
 #include <array>
 #include <fstream>
@@ -32,7 +33,7 @@ private:
     std::vector<int> cells_;
     int bins_;
     std::string dir_;
-    std::ofstream file_;
+    TimeSeriesFile file_;
     std::vector<double> counts_, sum_, sum2_;     // counts_[probe*bins + bin]
     double samples_ = 0;
 };

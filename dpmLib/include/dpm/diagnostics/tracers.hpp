@@ -6,6 +6,7 @@
 #include "dpm/core/particles.hpp"
 #include "dpm/core/state.hpp"
 #include "dpm/io/summary.hpp"
+#include "dpm/io/timeSeries.hpp"
 
 #include <fstream>
 #include <string>
@@ -36,7 +37,7 @@ private:
     std::vector<std::size_t> index_;
     std::vector<long long> ids_;
     std::string dir_;
-    std::ofstream file_;
+    TimeSeriesFile file_;
     std::vector<double> lastV_;           // [tracer*D + d]
     double lastTime_ = -1;
     double n_ = 0, sx_ = 0, sy_ = 0, sxx_ = 0, syy_ = 0, sxy_ = 0;

@@ -89,6 +89,45 @@ void centreRegion(const Settings& s, const std::array<double, 3>& lo, const std:
     }
 }
 
+std::string vectorText(const std::array<double, 3>& x, int D)
+{
+    std::ostringstream os;
+    os << '(';
+    for (int d = 0; d < D; ++d) os << (d ? " " : "") << x[d];
+    os << ')';
+    return os.str();
+}
+
+//- The fill region must lie inside the domain: a region reaching out of it would place
+//  particles outside (refused by name, not as "particle N lies outside the domain").
+template<int D>
+void checkFillRegion(const Settings& s, const InitialFill& fill)
+{
+    const char* const axis = "xyz";
+    const double tol = 1e-12;
+    for (int d = 0; d < D; ++d)
+    {
+        const double L = s.domain.hi[d] - s.domain.lo[d];
+        const bool lowOut = fill.regionLo[d] < s.domain.lo[d] - tol*L;
+        const bool highOut = fill.regionHi[d] > s.domain.hi[d] + tol*L;
+        if (!lowOut && !highOut && fill.regionHi[d] > fill.regionLo[d]) continue;
+        std::ostringstream os;
+        os << "initialParticles: the fill region (keyword region, min " << vectorText(fill.regionLo, D)
+           << " max " << vectorText(fill.regionHi, D) << " m) ";
+        if (!(fill.regionHi[d] > fill.regionLo[d]))
+            os << "has max <= min in " << axis[d];
+        else
+            os << "reaches outside the domain " << vectorText(s.domain.lo, D) << " to "
+               << vectorText(s.domain.hi, D) << " m in " << axis[d] << ": region "
+               << (lowOut ? "min " : "max ") << (lowOut ? fill.regionLo[d] : fill.regionHi[d])
+               << " m, domain " << (lowOut ? "min " : "max ") << (lowOut ? s.domain.lo[d] : s.domain.hi[d])
+               << " m";
+        os << ". Set initialParticles/region inside the domain (dpmRun: the domain entry of"
+           << " dpmProperties; hardSphereFoam: the mesh, system/blockMeshDict)";
+        throw Error(os.str());
+    }
+}
+
 template<int D>
 void assignVelocities(ParticleStore<D>& p, double T, Random& rng)
 {
@@ -118,6 +157,7 @@ ParticleStore<D> generateParticles(const Settings& s, const InitialFill& fill, b
 {
     const Species& sp = s.species.at(fill.species);
     const double R = sp.radius, sigma = 2.0*R;
+    if (fill.regionGiven) checkFillRegion<D>(s, fill);
     std::array<double, 3> lo = fill.regionGiven ? fill.regionLo : s.domain.lo;
     std::array<double, 3> hi = fill.regionGiven ? fill.regionHi : s.domain.hi;
     const int up = (D == 2) ? 1 : 2;   // packed beds grow along the last axis, against gravity

@@ -13,18 +13,31 @@ namespace Foam
 template<int D>
 dpm::FluidGrid<D> meshGrid(const fvMesh& mesh)
 {
+    const std::string needs2D =
+        ": a 2-D case needs a one-cell-thick mesh with empty front and back normal to z (system/blockMeshDict:"
+        " 1 cell in z, frontAndBack of type empty), or set dimension 3 in constant/dpmProperties";
     if (mesh.nSolutionD() != D || (D == 2 && mesh.solutionD()[vector::Z] != -1))
     {
         couplingFatal
         (
-            "dpmProperties says dimension " + std::to_string(D) + " but the mesh solves "
-          + std::to_string(mesh.nSolutionD()) + " directions: a 2-D case needs a one-cell-thick"
-            " mesh with empty front and back normal to z"
+            "the case is " + std::to_string(D) + "-D (dimension " + std::to_string(D) + " in constant/dpmProperties)"
+            " but the mesh solves " + std::to_string(mesh.nSolutionD()) + " directions"
+          + (D == 2 ? needs2D : std::string(": a 3-D case needs a mesh without empty patches"))
         );
     }
     const boundBox& bb = mesh.bounds();
     const cell& c0 = mesh.cells()[0];
     const boundBox cb(c0.points(mesh.faces(), mesh.points()), false);
+    const long nz = std::lround(bb.span()[vector::Z]/cb.span()[vector::Z]);
+    if (D == 2 && nz != 1)
+    {
+        // empty front and back leave z unsolved, but the cells still stack in z
+        couplingFatal
+        (
+            "the mesh is 3-D (" + std::to_string(nz) + " cells across z, from system/blockMeshDict's blocks)"
+            " but the case is 2-D (dimension 2 in constant/dpmProperties)" + needs2D
+        );
+    }
     std::array<double, D> lo{}, hi{};
     std::array<int, D> n{};
     for (int d = 0; d < D; ++d)

@@ -170,9 +170,18 @@ dpm::Settings Foam::dpmDictionary::readSettings
     const dictionary& dict,
     const vector& g,
     scalar deltaT,
-    const wordList& extraKeywords
+    const wordList& extraKeywords,
+    DomainFrom domainFrom
 )
 {
+    if (domainFrom == DomainFrom::mesh && dict.found("domain"))
+    {
+        FatalIOErrorInFunction(dict)
+            << "domain in " << dict.name() << " is not used by hardSphereFoam: the particles' domain"
+            << " is the mesh (constant/polyMesh, made by blockMesh from system/blockMeshDict; its cyclic"
+            << " patches make a direction periodic). Remove the domain entry from constant/dpmProperties"
+            << " and change the mesh instead" << exit(FatalIOError);
+    }
     wordList allowed
     (
         {"particleModel", "softSphereCoeffs", "dimension", "domain", "species", "collision", "neighbourList",
@@ -197,7 +206,7 @@ dpm::Settings Foam::dpmDictionary::readSettings
             << "dimension " << s.domain.dimension << " in " << dict.name()
             << " must be 2 (disks in the x-y plane) or 3" << exit(FatalIOError);
     }
-    if (dict.found("domain") || extraKeywords.empty())
+    if (domainFrom == DomainFrom::dictionary)
     {
         readDomain(dict.subDict("domain"), s);
     }

@@ -32,15 +32,19 @@ namespace dpmDictionary
 //- Fatal IO error if `dict` holds a keyword not in `allowed`.
 void checkKeywords(const dictionary& dict, const wordList& allowed);
 
+//- Where the particles' box comes from: the domain entry (dpmRun), or the mesh
+//  (hardSphereFoam, which refuses a domain entry: the caller sets the domain).
+enum class DomainFrom { dictionary, mesh };
+
 //- Particle settings from dpmProperties, gravity g and the time step deltaT.
 //  `extraKeywords` are top-level entries the calling application reads itself.
-//  Without a domain entry the caller sets the domain (hardSphereFoam: the mesh).
 dpm::Settings readSettings
 (
     const dictionary& dpmProperties,
     const vector& g,
     scalar deltaT,
-    const wordList& extraKeywords = wordList()
+    const wordList& extraKeywords = wordList(),
+    DomainFrom domainFrom = DomainFrom::dictionary
 );
 
 //- progressInterval in dpmProperties: wall seconds between progress lines (default 10).

@@ -17,7 +17,10 @@ particlePhase<D>::particlePhase(const fvMesh& mesh, const IOdictionary& props, c
     mesh_(mesh),
     gas_(gas),
     coupling_(coupling),
-    settings_(dpmDictionary::readSettings(props, g, mesh.time().deltaTValue(), {"coupling"})),
+    settings_(dpmDictionary::readSettings
+    (
+        props, g, mesh.time().deltaTValue(), {"coupling"}, dpmDictionary::DomainFrom::mesh
+    )),
     grid_(meshGrid<D>(mesh))
 {
     for (int d = 0; d < D; ++d)

@@ -219,7 +219,9 @@ dpm::Settings Foam::dpmDictionary::readSettings
     s.maxCollisionsPerParticleStep = readInRange(coll, "maxCollisionsPerParticleStep", 1, GREAT, 1e4, false);
     readNeighbourList(dict.subOrEmptyDict("neighbourList"), s);
     s.gravity = toArray(g);
-    s.externalAcceleration = toArray(dict.getOrDefault<vector>("externalAcceleration", Zero));
+    const vector aExternal = dict.getOrDefault<vector>("externalAcceleration", Zero);
+    checkAcceleration(aExternal, "externalAcceleration", dict.name());
+    s.externalAcceleration = toArray(aExternal);
     if (!(deltaT > 0 && deltaT < GREAT))
     {
         FatalErrorInFunction
@@ -234,6 +236,7 @@ dpm::Settings Foam::dpmDictionary::readSettings
             << "nThreads " << s.nThreads << " in " << dict.name()
             << " must be >= 0 (0: OMP_NUM_THREADS or all cores)" << exit(FatalIOError);
     }
+    checkTimeStep(s);
     return s;
 }
 
@@ -326,7 +329,16 @@ dpm::InitialFill Foam::dpmDictionary::readInitialFill
     {
         for (const vector& x : dict.get<vectorList>("positions")) f.positions.push_back(toArray(x));
         for (const vector& v : dict.getOrDefault<vectorList>("velocities", vectorList()))
+        {
+            if (!(cmptMax(cmptMag(v)) <= GREAT))
+            {
+                FatalIOErrorInFunction(dict)
+                    << "velocity " << v << " in velocities of " << dict.name() << " (particle "
+                    << label(f.velocities.size()) << "): each component must lie in [-1e15, 1e15]"
+                    << " m/s" << exit(FatalIOError);
+            }
             f.velocities.push_back(toArray(v));
+        }
     }
     else if (f.nParticles <= 0 && f.solidsFraction <= 0)
     {

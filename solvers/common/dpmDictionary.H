@@ -29,6 +29,24 @@ namespace Foam
 namespace dpmDictionary
 {
 
+//- Fatal error naming the keyword and line if a number in `file` lies beyond the range of a
+//  double (e.g. 1e400): read as is, OpenFOAM's parser stops on a floating-point exception.
+void checkNumberRange(const fileName& file);
+
+//- Fatal error unless every component of the acceleration `name` (m/s^2, read from `file`)
+//  lies in [-1e15, 1e15] (beyond, the kicks overflow).
+void checkAcceleration(const vector& a, const word& name, const fileName& file);
+
+//- The time step against the free-fall time over the smallest diameter, sqrt(d/|g|)
+//  (g with externalAcceleration): the gravity kicks' splitting error grows with DT/sqrt(d/|g|)
+//  (measured in docs/user/faults.md). Above `warn` a loud warning, above `refuse` fatal.
+namespace timeStepBounds
+{
+    constexpr scalar warn = 0.1;
+    constexpr scalar refuse = 1;
+}
+void checkTimeStep(const dpm::Settings& settings);
+
 //- Fatal IO error if `dict` holds a keyword not in `allowed`.
 void checkKeywords(const dictionary& dict, const wordList& allowed);
 

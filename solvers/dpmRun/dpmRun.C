@@ -35,6 +35,9 @@ int main(int argc, char *argv[])
     #include "setRootCase.H"
     #include "createTime.H"
 
+    // a number beyond a double (1e400) would stop the parser on a floating-point exception
+    dpmDictionary::checkNumberRange(runTime.path()/runTime.constant()/"dpmProperties");
+    dpmDictionary::checkNumberRange(runTime.path()/runTime.constant()/"g");
     IOdictionary dpmProperties
     (
         IOobject("dpmProperties", runTime.constant(), runTime, IOobject::MUST_READ, IOobject::NO_WRITE)
@@ -56,6 +59,7 @@ int main(int argc, char *argv[])
             << g.objectPath() << ": dimensions " << g.dimensions() << ", gravity needs "
             << dimAcceleration << exit(FatalError);
     }
+    dpmDictionary::checkAcceleration(g.value(), "gravity g", g.objectPath());
 
     const dpm::Settings settings =
         dpmDictionary::readSettings(dpmProperties, g.value(), runTime.deltaTValue());

@@ -1,5 +1,11 @@
 // Gas fields, gas properties and the particle phase (the coupling class).
+// a number beyond a double (1e400) would stop the parser on a floating-point exception
+for (const word& file : {"g", "dpmProperties", "gasProperties"})
+{
+    dpmDictionary::checkNumberRange(runTime.path()/runTime.constant()/file);
+}
 #include "readGravitationalAcceleration.H"
+dpmDictionary::checkAcceleration(g.value(), "gravity g", runTime.path()/runTime.constant()/"g");
 
 Info<< "Reading field U (interstitial gas velocity)\n" << endl;
 volVectorField U
@@ -16,6 +22,7 @@ volScalarField p
 );
 restartPoint::checkDimensions(U, dimVelocity, "the interstitial gas velocity (m/s)");
 restartPoint::checkDimensions(p, dimPressure, "the pressure relative to the operating pressure (Pa)");
+restartPoint::checkComponents(U, 1e15, "1e15", "m/s");
 
 // A restart reads phi, alpha and alphaPhi of its time directory: restartPoint::createTime
 // made sure they are there (these constructors read only with READ_IF_PRESENT; MUST_READ

@@ -22,6 +22,7 @@ Description
 #include "wallFvPatch.H"
 #include "fixedFluxPressureFvPatchScalarField.H"
 #include "dpmCoupling.H"
+#include "dpmDictionary.H"
 #include "restartPoint.H"
 #include "stopSignal.H"
 

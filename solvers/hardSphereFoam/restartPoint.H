@@ -42,6 +42,31 @@ void checkDimensions(const Field& f, const dimensionSet& dims, const char* what)
     }
 }
 
+//- A fatal error unless every component of the field, in its cells and on its patches,
+//  lies in [-bound, bound] (e.g. 0/U of 1e30 m/s, far beyond what the solver can take).
+template<class Field>
+void checkComponents(const Field& f, scalar bound, const char* boundText, const char* unit)
+{
+    auto check = [&](const auto& values, const word& where)
+    {
+        forAll(values, i)
+        {
+            if (!(cmptMax(cmptMag(values[i])) <= bound))
+            {
+                FatalErrorInFunction
+                    << f.objectPath() << ": " << f.name() << " = " << values[i] << ' ' << unit << " in "
+                    << where << ' ' << i << ": each component must lie in [-" << boundText << ", "
+                    << boundText << "] " << unit << exit(FatalError);
+            }
+        }
+    };
+    check(f.primitiveField(), "internalField, cell");
+    forAll(f.boundaryField(), patchi)
+    {
+        check(f.boundaryField()[patchi], "boundaryField " + f.boundaryField()[patchi].patch().name() + ", face");
+    }
+}
+
 } // End namespace restartPoint
 } // End namespace Foam
 

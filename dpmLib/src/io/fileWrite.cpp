@@ -69,11 +69,6 @@ int replaceFile(const std::string& path, const std::string& text, bool keepOpen)
 
 } // namespace
 
-std::string systemReason()
-{
-    return std::strerror(errno);
-}
-
 void writeFileAtomically(const std::string& path, const std::string& text)
 {
     replaceFile(path, text, false);
@@ -82,15 +77,7 @@ void writeFileAtomically(const std::string& path, const std::string& text)
 AppendFile::AppendFile(const std::string& path, const std::string& initial)
 :
     fd_(replaceFile(path, initial, true)), path_(path), size_(static_cast<long long>(initial.size()))
-{
-    if (::lseek(fd_, 0, SEEK_END) < 0)
-    {
-        const int err = errno;
-        ::close(fd_);
-        fd_ = -1;
-        fail("write", path_, err, "");
-    }
-}
+{}
 
 AppendFile::AppendFile(AppendFile&& o) noexcept
 :

@@ -4,9 +4,6 @@
 
 namespace dpm {
 
-//- The OS reason of the last failed call (strerror(errno)).
-std::string systemReason();
-
 //- Replace `path` by `text`: written to `path`.tmp, flushed to disk, renamed over `path`.
 //  On any failure the .tmp is removed, `path` is left as it was, and an Error names the file
 //  and the OS reason (e.g. "No space left on device").

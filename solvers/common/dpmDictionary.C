@@ -198,9 +198,18 @@ dpm::Settings Foam::dpmDictionary::readSettings
     const dictionary& dict,
     const vector& g,
     scalar deltaT,
-    const wordList& extraKeywords
+    const wordList& extraKeywords,
+    DomainFrom domainFrom
 )
 {
+    if (domainFrom == DomainFrom::mesh && dict.found("domain"))
+    {
+        FatalIOErrorInFunction(dict)
+            << "domain in " << dict.name() << " is not used by hardSphereFoam: the particles' domain"
+            << " is the mesh (constant/polyMesh, made by blockMesh from system/blockMeshDict; its cyclic"
+            << " patches make a direction periodic). Remove the domain entry from constant/dpmProperties"
+            << " and change the mesh instead" << exit(FatalIOError);
+    }
     wordList allowed
     (
         {"particleModel", "softSphereCoeffs", "dimension", "domain", "species", "collision", "neighbourList",
@@ -225,7 +234,7 @@ dpm::Settings Foam::dpmDictionary::readSettings
             << "dimension " << s.domain.dimension << " in " << dict.name()
             << " must be 2 (disks in the x-y plane) or 3" << exit(FatalIOError);
     }
-    if (dict.found("domain") || extraKeywords.empty())
+    if (domainFrom == DomainFrom::dictionary)
     {
         readDomain(dict.subDict("domain"), s);
     }
@@ -238,7 +247,9 @@ dpm::Settings Foam::dpmDictionary::readSettings
     s.maxCollisionsPerParticleStep = readInRange(coll, "maxCollisionsPerParticleStep", 1, GREAT, 1e4, false);
     readNeighbourList(dict.subOrEmptyDict("neighbourList"), s);
     s.gravity = toArray(g);
-    s.externalAcceleration = toArray(dict.getOrDefault<vector>("externalAcceleration", Zero));
+    const vector aExternal = dict.getOrDefault<vector>("externalAcceleration", Zero);
+    checkAcceleration(aExternal, "externalAcceleration", dict.name());
+    s.externalAcceleration = toArray(aExternal);
     if (!(deltaT > 0 && deltaT < GREAT))
     {
         FatalErrorInFunction
@@ -253,6 +264,7 @@ dpm::Settings Foam::dpmDictionary::readSettings
             << "nThreads " << s.nThreads << " in " << dict.name()
             << " must be >= 0 (0: OMP_NUM_THREADS or all cores)" << exit(FatalIOError);
     }
+    checkTimeStep(s);
     return s;
 }
 
@@ -345,7 +357,16 @@ dpm::InitialFill Foam::dpmDictionary::readInitialFill
     {
         for (const vector& x : dict.get<vectorList>("positions")) f.positions.push_back(toArray(x));
         for (const vector& v : dict.getOrDefault<vectorList>("velocities", vectorList()))
+        {
+            if (!(cmptMax(cmptMag(v)) <= GREAT))
+            {
+                FatalIOErrorInFunction(dict)
+                    << "velocity " << v << " in velocities of " << dict.name() << " (particle "
+                    << label(f.velocities.size()) << "): each component must lie in [-1e15, 1e15]"
+                    << " m/s" << exit(FatalIOError);
+            }
             f.velocities.push_back(toArray(v));
+        }
     }
     else if (f.nParticles <= 0 && f.solidsFraction <= 0)
     {

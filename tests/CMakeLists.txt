@@ -27,10 +27,13 @@ set(DPM_UNIT_TESTS_FILES
     io/restartTest
 )
 list(APPEND DPM_UNIT_TESTS_ENGINE models/particleModelTest models/softSphereTest models/hertzContactTest models/softSpherePackingTest)
+# Every unit test runs with floating-point traps on (unit/trappingMain.cpp).
+add_library(trappingMain OBJECT unit/trappingMain.cpp)
+target_link_libraries(trappingMain PRIVATE GTest::gtest)
 function(dpm_unit_test path library)
     get_filename_component(name ${path} NAME)
-    add_executable(${name} unit/${path}.cpp)
-    target_link_libraries(${name} PRIVATE ${library} GTest::gtest_main)
+    add_executable(${name} unit/${path}.cpp $<TARGET_OBJECTS:trappingMain>)
+    target_link_libraries(${name} PRIVATE ${library} GTest::gtest)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1)
 endfunction()
 foreach(path ${DPM_UNIT_TESTS_ENGINE})

@@ -271,7 +271,7 @@ void validateParticles(const ParticleStore<D>& p, const Box<D>& box, const std::
         if (os.tellp() != 0)
             throw Error(where + ": particle " + std::to_string(p.id[i]) + " " + os.str());
     }
-    if (overlapsAllowed) return;
+    if (overlapsAllowed || p.size() == 0) return;     // nothing can overlap
     NeighbourList<D> contacts;
     double minR = maxR;
     for (double R : p.radius) minR = std::min(minR, R);

@@ -10,6 +10,7 @@ namespace dpm {
 
 int defaultNeighbourCapacity(int dimension, double minRadius, double maxRadius, double skin)
 {
+    if (!std::isfinite(minRadius) || minRadius <= 0) return 4;  // no particles (yet)
     const double reach = (2.0*maxRadius + skin + minRadius)/minRadius;
     const double packing = dimension == 2 ? 0.907 : 0.741;
     return static_cast<int>(std::ceil(packing*std::pow(reach, dimension))) + 4;

@@ -17,6 +17,10 @@
 #                       and the summary ("stopped": "signal") are written, exit 128+15; a
 #                       restart from it runs on
 #   doubleSignal        two SIGTERMs: the process ends at once (no "Stopped by")
+#   kill9               kill -9 at three moments of a run that writes every step (so the
+#                       kill lands in or between writes): each time a restart with
+#                       latestTime runs on from the latest complete time directory and
+#                       names any incomplete one it skips
 set -uo pipefail
 repo="$(cd "$(dirname "$0")/../../.." && pwd)"
 work="$(mktemp -d)"
@@ -131,6 +135,37 @@ if [ -z "$only" ] || [ "$only" = doubleSignal ]; then
     else
         echo "FAIL doubleSignal: exit $rc"; failed=$((failed + 1)); tail -5 "$work/doubleSignal/log.hardSphereFoam"
     fi
+fi
+if [ -z "$only" ] || [ "$only" = kill9 ]; then
+    for delay in 0 0.07 0.19; do
+        c="$work/kill9-$delay"
+        cp -r "$base" "$c"
+        set_entry "$c" system/controlDict startFrom latestTime
+        set_entry "$c" system/controlDict endTime 1
+        set_entry "$c" system/controlDict writeInterval 1e-4
+        (cd "$c" && exec hardSphereFoam > log.hardSphereFoam 2>&1) &
+        pid=$!
+        for _ in $(seq 600); do grep -q "^Time = 0.0046" "$c/log.hardSphereFoam" 2>/dev/null && break; sleep 0.1; done
+        sleep "$delay"
+        kill -KILL "$pid"; wait "$pid" 2> /dev/null
+        # the latest directory that holds the state and every gas field
+        good="$(cd "$c" && for t in $(ls -d 0.0* | sort -g); do
+            [ -f "$t/uniform/dpmState.h5" ] && [ -f "$t/U" ] && [ -f "$t/p" ] && [ -f "$t/phi" ] \
+                && [ -f "$t/alpha" ] && [ -f "$t/alphaPhi" ] && echo "$t"; done | tail -1)"
+        latest="$(cd "$c" && ls -d 0.0* | sort -g | tail -1)"
+        set_entry "$c" system/controlDict endTime "$(python3 -c "print($latest + 2e-4)")"
+        (cd "$c" && hardSphereFoam > log.hardSphereFoam.2 2>&1); rc=$?
+        ok=1
+        [ "$rc" = 0 ] || { echo "FAIL kill9 ($delay s): the restart exited $rc"; ok=0; }
+        grep -q "Restarted the particles from .*/$good/uniform/dpmState.h5" "$c/log.hardSphereFoam.2" \
+            || { echo "FAIL kill9 ($delay s): not restarted from $good, the latest complete time"; ok=0; }
+        if [ "$good" != "$latest" ]; then
+            grep -q "skipping time directory $latest" "$c/log.hardSphereFoam.2" \
+                || { echo "FAIL kill9 ($delay s): the incomplete $latest is not named"; ok=0; }
+        fi
+        if [ $ok = 1 ]; then echo "ok   kill9 ($delay s after 0.0046: latest $latest, restarted from $good)"
+        else failed=$((failed + 1)); tail -15 "$c/log.hardSphereFoam.2"; fi
+    done
 fi
 echo "restartFaults: $failed failed"
 exit $((failed > 0))

@@ -51,7 +51,7 @@ int main(int argc, char** argv)
         for (int k = 0; k < repeats; ++k)
         {
             long subSteps = 0;
-            const double wall = run(D, N, D == 2 ? 0.5 : 0.3, 5, subSteps);
+            const double wall = run(D, N, D == 2 ? 0.5 : 0.3, 20, subSteps);  // 260 sub-steps, as LAMMPS runs
             rates.push_back(N*subSteps/wall);
         }
         std::sort(rates.begin(), rates.end());

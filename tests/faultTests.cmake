@@ -62,6 +62,15 @@ case_test(hardSphereFoam.mesh3DIn2DCase bubblingBed fail --keep-summary
 case_test(dpmRun.diameterBeyondDouble settlingBed fail --keep-summary
     --edit "s/diameter 1e-3/diameter 1e400/" ${P}
     --log "diameter 1e400 in .*constant/dpmProperties.? \\(line 27\\) is beyond the range of a double")
+# ... also in system/controlDict (read by OpenFOAM's Time before any of ours) and in the
+# start time's gas fields: checked before OpenFOAM parses them. (The controlDict case runs
+# dpmRun itself: the Allrun's getApplication, OpenFOAM's foamDictionary, stops first.)
+case_test(dpmRun.controlDictBeyondDouble settlingBed fail --keep-summary
+    --edit "s/^endTime .*/endTime 1e400@SEMI@/" system/controlDict
+    --direct dpmRun --log "endTime 1e400 in .*system/controlDict.? \\(line 18\\) is beyond the range of a double")
+case_test(hardSphereFoam.fieldBeyondDouble bubblingBed fail --keep-summary
+    --edit "s/^internalField .*/internalField uniform (0 1e400 0)@SEMI@/" 0/U
+    --log "1e400 in .*0/U.? \\(line [0-9]+\\) is beyond the range of a double")
 case_test(dpmRun.hugeGravity settlingBed fail --keep-summary
     --set constant/g value "(0 -1e300 0)"
     --log "gravity g = \\(0 -1e\\+300 0\\) m/s\\^2 in .*constant/g.?: each component must lie in \\[-1e15, 1e15\\]")

@@ -16,6 +16,9 @@ void Foam::dpmDictionary::checkNumberRange(const fileName& file)
     std::stringstream buf;
     buf << in.rdbuf();
     const std::string text = buf.str();
+    // a field written in binary holds raw bytes after its header: nothing to scan there
+    const std::size_t header = text.find('}');
+    if (header != std::string::npos && text.substr(0, header).find("binary") != std::string::npos) return;
     std::string keyword;
     label line = 1;
     for (std::size_t i = 0; i < text.size();)
@@ -55,7 +58,7 @@ void Foam::dpmDictionary::checkNumberRange(const fileName& file)
                     << keyword.c_str() << ' ' << text.substr(i, n).c_str() << " in " << file << " (line " << line
                     << ") is beyond the range of a double (magnitude up to 1.8e308; it would read as"
                     << " infinity): give " << keyword.c_str() << " a finite value within its range"
-                    << " (docs/user/dpmProperties.md)" << exit(FatalError);
+                    << " (docs/user/)" << exit(FatalError);
             }
             i += n;
             continue;

@@ -33,6 +33,8 @@ int main(int argc, char *argv[])
     argList::noParallel();
 
     #include "setRootCase.H"
+    // a number beyond a double (1e400) would stop OpenFOAM's parser on a floating-point trap
+    dpmDictionary::checkNumberRange(args.path()/"system"/"controlDict");
     #include "createTime.H"
 
     // a number beyond a double (1e400) would stop the parser on a floating-point exception

@@ -1,8 +1,12 @@
 // Gas fields, gas properties and the particle phase (the coupling class).
 // a number beyond a double (1e400) would stop the parser on a floating-point exception
-for (const word& file : {"g", "dpmProperties", "gasProperties"})
+for (const char* file : {"g", "dpmProperties", "gasProperties"})
 {
     dpmDictionary::checkNumberRange(runTime.path()/runTime.constant()/file);
+}
+for (const char* field : {"U", "p", "alpha", "phi", "alphaPhi"})     // those of the start time
+{
+    if (isFile(runTime.timePath()/field)) dpmDictionary::checkNumberRange(runTime.timePath()/field);
 }
 #include "readGravitationalAcceleration.H"
 dpmDictionary::checkAcceleration(g.value(), "gravity g", runTime.path()/runTime.constant()/"g");

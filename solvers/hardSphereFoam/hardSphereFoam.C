@@ -38,6 +38,8 @@ int main(int argc, char *argv[])
 
     #include "setRootCaseLists.H"
     // createTime.H, but never from an incomplete time directory (restartPoint.H)
+    // a number beyond a double (1e400) would stop OpenFOAM's parser on a floating-point trap
+    dpmDictionary::checkNumberRange(args.path()/"system"/"controlDict");
     autoPtr<Time> runTimePtr(restartPoint::createTime(args));
     Time& runTime = runTimePtr();
     if (!restartPoint::anythingToDo(runTime)) return 0;

@@ -12,6 +12,8 @@
 #   --edit 'sed' file       a sed edit, only for what foamDictionary cannot reach (list
 #                           elements such as blockMesh blocks); @SEMI@ stands for ';'
 #   --run 'command'         run in the case after a successful Allrun (e.g. a plotting script)
+#   --direct application    run the application itself (log.<application>) instead of the
+#                           Allrun: for input that OpenFOAM's own tools in the Allrun trip on
 #   --log 'regex'           the logs must match (grep -E over log.*)
 #   --check 'expression'    a python expression on the summary, see caseCheck.py
 #   --keep-summary          a failing run must leave an earlier summary.json in place
@@ -34,7 +36,7 @@ cp -r "$src/." "$work/"
 # the copy as the tutorial's own Allclean leaves it (the source folder may hold a run)
 [ -x "$work/Allclean" ] && { (cd "$work" && ./Allclean) > /dev/null 2>&1 || { echo "caseTest: Allclean failed"; exit 2; }; }
 
-args=""; runs=(); logs=(); checks=(); keep=0
+args=""; runs=(); logs=(); checks=(); keep=0; direct=""
 while [ $# -gt 0 ]; do
     case "$1" in
         --args) args="$2"; shift 2 ;;
@@ -50,6 +52,7 @@ while [ $# -gt 0 ]; do
             rm "$work/$3.before"
             shift 3 ;;
         --run) runs+=("$2"); shift 2 ;;
+        --direct) direct="$2"; shift 2 ;;
         --log) logs+=("$2"); shift 2 ;;
         --check) checks+=("$2"); shift 2 ;;
         --keep-summary) keep=1; shift ;;
@@ -60,7 +63,11 @@ if [ $keep = 1 ]; then mkdir -p "$work/postProcessing"; echo '{"previous": true}
 
 # the case's own Allrun (runApplication: one log.<application> per application)
 # shellcheck disable=SC2086
-(cd "$work" && ./Allrun $args) > "$work/log.Allrun" 2>&1
+if [ -n "$direct" ]; then
+    (cd "$work" && "$direct" > "log.$direct" 2>&1)
+else
+    (cd "$work" && ./Allrun $args) > "$work/log.Allrun" 2>&1
+fi
 rc=$?
 if [ $rc -eq 0 ]; then
     for r in "${runs[@]+"${runs[@]}"}"; do

@@ -1,7 +1,8 @@
-// Exact circle-rectangle and sphere-box overlaps, and the per-cell void fraction built on them.
+// The per-cell void fraction from the exact overlaps of cellOverlap.cpp, and particle volumes per cell.
 #include "dpm/coupling/voidFraction.hpp"
 #include "dpm/core/error.hpp"
 #include "dpm/core/geometry.hpp"
+#include "overlapPrimitives.hpp"
 
 #include <cmath>
 #include <string>
@@ -9,137 +10,7 @@
 
 namespace dpm {
 
-namespace {
-
-inline double clampR(double x, double R) { return x < -R ? -R : (x > R ? R : x); }
-
-// Half-chord integral g(t) = int_0^t sqrt(R^2 - s^2) ds = (t sqrt(R^2-t^2) + R^2 asin(t/R))/2,
-// odd in t; asin(t/R) is taken as atan2(t, sqrt((R-t)(R+t))), exact at t = +-R.
-// g(t) is the primitive at (t, R): the area of the disk inside [0, t] x [0, R].
-inline double halfChordIntegral(double t, double R)
-{
-    const double h = std::sqrt((R - t)*(R + t));
-    return 0.5*(t*h + R*R*std::atan2(t, h));
-}
-
-// Area of the disk |X| <= R inside [0, x] x [0, y] for 0 <= x, y <= R, given gx = g(x) and
-// gy = g(y): x y when the corner (x, y) is inside the disk, else g(x) + g(y) - pi R^2/4
-// (the quarter disk less the two parts beyond x and beyond y; eq. 2.45 rearranged).
-inline double circlePrimitive0(double x, double y, double gx, double gy, double R)
-{
-    if (x*x + y*y <= R*R) return x*y;
-    return gx + gy - 0.25*M_PI*R*R;
-}
-
-// Antiderivative over z of the disk-corner area (eq. 2.45 for the slice of radius
-// r = sqrt(R^2 - z^2) cut by X > a, Y > b):
-//   A(z) = a b - a sa/2 - b sb/2 + r^2 (pi/2 - asin(a/r) - asin(b/r))/2,
-//   sa = sqrt(R^2 - a^2 - z^2), sb = sqrt(R^2 - b^2 - z^2).
-// Term by term (v = R^2 z - z^3/3 is the antiderivative of r^2):
-//   int sa dz = (z sa + (R^2-a^2) asin(z/sqrt(R^2-a^2)))/2,
-//   int r^2 asin(a/r) dz = v asin(a/r) - int v d(asin(a/r)), by parts, where
-//   v d(asin(a/r))/dz = a z^2 (R^2 - z^2/3)/(r^2 sa) splits into
-//   a z^2/(3 sa) + (2/3) a R^2 (-1/sa + R^2/(r^2 sa)), and
-//   int dz/(r^2 sa) = atan(a z/(R sa))/(R a).
-// Collected, F(z) = a b z + pi v/4 + G(a, sa) + G(b, sb) with
-//   G(a, s) = -a z s/3 - a (3R^2 - a^2) asin(z/sqrt(R^2-a^2))/6 - v asin(a/r)/2 + R^3 atan(a z/(R s))/3.
-// Every arcsine is written as atan2 of its opposite and adjacent sides, which stays exact at
-// the end points (s = 0, r = 0). Checked against 30-digit quadrature while deriving it.
-struct CornerAntiderivative
-{
-    double R, R2, R3, a, b;
-
-    double G(double t, double z, double s, double v) const
-    {
-        if (t == 0.0) return 0.0;
-        return -t*z*s/3.0 - t*(3.0*R2 - t*t)/6.0*std::atan2(z, s) - 0.5*v*std::atan2(t, s)
-               + R3/3.0*std::atan2(t*z, R*s);
-    }
-    double operator()(double z, double sa, double sb) const
-    {
-        const double v = z*(R2 - z*z/3.0);
-        return a*b*z + 0.25*M_PI*v + G(a, z, sa, v) + G(b, z, sb, v);
-    }
-    // F(z_m) for a, b > 0: there sa = b, sb = a and asin(a/r) + asin(b/r) = pi/2, so the
-    // v terms cancel: a b z/3 - (a (3R^2-a^2) atan2(z, b) + b (3R^2-b^2) atan2(z, a))/6
-    // + R^3 (atan2(a z, R b) + atan2(b z, R a))/3.
-    double upper(double z) const
-    {
-        return a*b*z/3.0 - (a*(3.0*R2 - a*a)*std::atan2(z, b) + b*(3.0*R2 - b*b)*std::atan2(z, a))/6.0
-               + R3/3.0*(std::atan2(a*z, R*b) + std::atan2(b*z, R*a));
-    }
-};
-
-inline double quarterCap(double t, double R) { return M_PI*(R - t)*(R - t)*(2.0*R + t)/12.0; }
-
-inline double spherePrimitive0(double x, double y, double z, double R)
-{
-    return M_PI*R*R*R/6.0
-         - sphereCornerVolume(x, 0, 0, R) - sphereCornerVolume(0, y, 0, R) - sphereCornerVolume(0, 0, z, R)
-         + sphereCornerVolume(x, y, 0, R) + sphereCornerVolume(x, 0, z, R) + sphereCornerVolume(0, y, z, R)
-         - sphereCornerVolume(x, y, z, R);
-}
-
-inline double signOf(double x) { return x < 0 ? -1.0 : 1.0; }
-
-} // namespace
-
-double circlePrimitive(double x, double y, double R)
-{
-    x = clampR(x, R);
-    y = clampR(y, R);
-    const double sign = signOf(x)*signOf(y), ax = std::abs(x), ay = std::abs(y);
-    const bool xOut = ax >= R, yOut = ay >= R;
-    if (xOut && yOut) return sign*0.25*M_PI*R*R;
-    if (yOut) return sign*halfChordIntegral(ax, R);
-    if (xOut) return sign*halfChordIntegral(ay, R);
-    return sign*circlePrimitive0(ax, ay, halfChordIntegral(ax, R), halfChordIntegral(ay, R), R);
-}
-
-double circleRectangleOverlap(double cx, double cy, double R, double x0, double x1, double y0, double y1)
-{
-    const double a0 = x0 - cx, a1 = x1 - cx, b0 = y0 - cy, b1 = y1 - cy;
-    const double A = (circlePrimitive(a1, b1, R) - circlePrimitive(a0, b1, R))
-                   - (circlePrimitive(a1, b0, R) - circlePrimitive(a0, b0, R));
-    return A > 0 ? A : 0.0;     // a sliver of round-off below zero is no overlap
-}
-
-double sphereCornerVolume(double a, double b, double c, double R)
-{
-    const double R2 = R*R;
-    if (a*a + b*b + c*c >= R2) return 0.0;
-    if (a == 0.0 && b == 0.0) return quarterCap(c, R);
-    if (a == 0.0 && c == 0.0) return quarterCap(b, R);
-    if (b == 0.0 && c == 0.0) return quarterCap(a, R);
-    // Integrate over the direction whose argument is zero, if any (F(0) = 0).
-    if (a == 0.0) std::swap(a, c);
-    else if (b == 0.0) std::swap(b, c);
-    const CornerAntiderivative F{R, R2, R2*R, a, b};
-    const double zm = std::sqrt(R2 - a*a - b*b);
-    const double upper = (a > 0 && b > 0) ? F.upper(zm) : F(zm, b, a);   // at z_m: sa = b, sb = a
-    if (c == 0.0) return upper;
-    return upper - F(c, std::sqrt(R2 - a*a - c*c), std::sqrt(R2 - b*b - c*c));
-}
-
-double spherePrimitive(double x, double y, double z, double R)
-{
-    x = clampR(x, R);
-    y = clampR(y, R);
-    z = clampR(z, R);
-    return signOf(x)*signOf(y)*signOf(z)*spherePrimitive0(std::abs(x), std::abs(y), std::abs(z), R);
-}
-
-double sphereBoxOverlap(const std::array<double, 3>& c, double R,
-                        const std::array<double, 3>& lo, const std::array<double, 3>& hi)
-{
-    // Nested differences (z, then y, then x): a box beyond the ball in any direction has
-    // two equal clamped coordinates there and gets exactly zero.
-    const double x0 = lo[0] - c[0], x1 = hi[0] - c[0], y0 = lo[1] - c[1], y1 = hi[1] - c[1];
-    const double z0 = lo[2] - c[2], z1 = hi[2] - c[2];
-    auto dz = [&](double x, double y) { return spherePrimitive(x, y, z1, R) - spherePrimitive(x, y, z0, R); };
-    const double v = (dz(x1, y1) - dz(x1, y0)) - (dz(x0, y1) - dz(x0, y0));
-    return v > 0 ? v : 0.0;
-}
+using namespace overlap;
 
 double voidFraction3DFrom2D(double eps2D)
 {

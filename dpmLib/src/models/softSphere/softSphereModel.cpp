@@ -8,6 +8,10 @@
 #include <cmath>
 #include <sstream>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 namespace dpm {
 
 namespace {
@@ -106,8 +110,10 @@ typename SoftSphereModel<D>::PairResult SoftSphereModel<D>::pairForce(PairContac
     const std::size_t i = c.i, j = c.j;
     Vec<D> x;
     for (int d = 0; d < D; ++d) x[d] = box_.minImage(d, p_.r[d][i] - p_.r[d][j]);
-    const double dist = x.norm(), Ri = p_.radius[i], Rj = p_.radius[j];
-    const double delta = Ri + Rj - dist;
+    const double Ri = p_.radius[i], Rj = p_.radius[j], r2 = x.squaredNorm();
+    // most listed pairs are apart (the list holds pairs within a skin): no square root for them
+    if (r2 >= (Ri + Rj)*(Ri + Rj)) { c.touching = false; c.xi = {}; return out; }
+    const double dist = std::sqrt(r2), delta = Ri + Rj - dist;
     if (delta <= 0) { c.touching = false; c.xi = {}; return out; }
     if (!c.touching) { c.touching = true; c.xi = {}; out.began = true; }
     out.touching = true;
@@ -217,10 +223,22 @@ void SoftSphereModel<D>::computeForces(double acting)
     }
     auto& pairs = list_.pairs();
     const long nPairs = static_cast<long>(pairs.size());
-    results_.resize(pairs.size());
-    #pragma omp parallel for schedule(static) if(nPairs >= parallelMinimum)
-    for (long k = 0; k < nPairs; ++k) results_[k] = pairForce(pairs[k], acting);
-    for (long k = 0; k < nPairs; ++k) addPair(pairs[k], results_[k]);
+#ifdef _OPENMP
+    const bool parallel = nPairs >= parallelMinimum && omp_get_max_threads() > 1;
+#else
+    const bool parallel = false;
+#endif
+    if (parallel)
+    {
+        results_.resize(pairs.size());
+        #pragma omp parallel for schedule(static)
+        for (long k = 0; k < nPairs; ++k) results_[k] = pairForce(pairs[k], acting);
+        for (long k = 0; k < nPairs; ++k) addPair(pairs[k], results_[k]);
+    }
+    else        // one thread: each pair summed as it is computed (the same order, no buffer)
+    {
+        for (long k = 0; k < nPairs; ++k) addPair(pairs[k], pairForce(pairs[k], acting));
+    }
     for (int w = 0; w < 2*D; ++w)
     {
         if (!box_.hasWall(w)) continue;

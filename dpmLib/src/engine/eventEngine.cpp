@@ -1,7 +1,5 @@
-// Event-driven engine: per-particle next events, lazy moves, stale-event invalidation.
-#include "dpm/engine/eventEngine.hpp"
-#include "dpm/engine/collision.hpp"
-#include "dpm/engine/dynamics.hpp"
+// Event-driven engine: prediction, the event loop and collisions (loading, lists and checks: eventEngineLists.cpp).
+#include "hardSphereEngine.hpp"
 #include "dpm/core/error.hpp"
 
 #include <algorithm>
@@ -11,81 +9,6 @@
 #include <sstream>
 
 namespace dpm {
-
-namespace {
-
-//- Partner codes of an event: >= 0 is a particle, walls are -1 - w.
-constexpr int noEvent = -1000;
-constexpr int skinEvent = -999;
-constexpr int wallCode(int w) { return -1 - w; }
-constexpr int wallOf(int code) { return -1 - code; }
-
-double secondsSince(std::chrono::steady_clock::time_point t0)
-{
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-struct Candidate { double time = never; int partner = noEvent; };
-
-} // namespace
-
-template<int D, bool Rough>
-class HardSphereEngine final : public EventEngine<D>
-{
-public:
-    HardSphereEngine(ParticleStore<D>& p, const Settings& s, double startTime);
-
-    void advanceTo(double tEnd) override;
-    void predictAll(double horizon) override;
-    void rebuildLists(double time) override;
-    const EngineStats& stats() const override { return stats_; }
-    void setStats(const EngineStats& s) override { stats_ = s; }
-    double time() const override { return now_; }
-    void checkNoOverlap() const override;
-
-private:
-    // free flight
-    void advance(int i, double T);
-    struct Hot;
-    double pairTimeOf(const Hot& a, const Hot& b, double horizon, bool& overlapped) const;
-    double pairTime(int i, int j, double horizon, bool& overlapped) const;
-    Candidate ownEvent(int i, double horizon) const;
-    Candidate bestEvent(int i, double horizon, bool& overlapped) const;
-    // event handling
-    void processTop(double horizon);
-    Body<D> body(int k) const;
-    void storeBody(const Body<D>& b, int k);
-    void collidePair(int i, int j);
-    void collideWall(int i, int w);
-    void predictAndImprove(int i, double horizon);
-    void setEvent(int i, const Candidate& c);
-    void checkListDisplacement(double T) const;
-    [[noreturn]] void overlapError(int i, int j, double T) const;
-
-    ParticleStore<D>& p_;
-    Settings s_;
-    Box<D> box_;
-    NeighbourList<D> nlist_;
-    EventQueue queue_;
-    //- Hot per-particle state, one cache line for disks: position at time t, velocity,
-    //  radius and the list centre. Loaded from the store before a step, written back after.
-    struct alignas(64) Hot
-    {
-        double r[D], v[D], t, R, rb[D];
-        double at(int d, double T) const { return r[d] + v[d]*(T - t); }
-    };
-    void load();
-    void store();
-    std::vector<Hot> h_;
-    std::array<std::vector<double>, D> centres_;   // scratch for global list builds
-    std::vector<double> evTime_;
-    std::vector<int> evPartner_;
-    std::vector<unsigned> evPartnerCount_, count_;
-    double now_, nextRebuild_, maxRadius_ = 0, halfSkin2_;
-    bool buildRequested_ = true;
-    std::int64_t collisionsThisStep_ = 0;
-    EngineStats stats_;
-};
 
 template<int D, bool Rough>
 HardSphereEngine<D, Rough>::HardSphereEngine(ParticleStore<D>& p, const Settings& s, double startTime)
@@ -106,29 +29,6 @@ HardSphereEngine<D, Rough>::HardSphereEngine(ParticleStore<D>& p, const Settings
     evPartner_.assign(n, noEvent);
     evPartnerCount_.assign(n, 0);
     count_.assign(n, 0);
-}
-
-template<int D, bool Rough>
-void HardSphereEngine<D, Rough>::load()
-{
-    for (std::size_t i = 0; i < h_.size(); ++i)
-    {
-        Hot& h = h_[i];
-        for (int d = 0; d < D; ++d) { h.r[d] = p_.r[d][i]; h.v[d] = p_.v[d][i]; }
-        h.t = p_.t[i];
-        h.R = p_.radius[i];
-    }
-}
-
-template<int D, bool Rough>
-void HardSphereEngine<D, Rough>::store()
-{
-    for (std::size_t i = 0; i < h_.size(); ++i)
-    {
-        const Hot& h = h_[i];
-        for (int d = 0; d < D; ++d) { p_.r[d][i] = h.r[d]; p_.v[d][i] = h.v[d]; }
-        p_.t[i] = h.t;
-    }
 }
 
 template<int D, bool Rough>
@@ -283,43 +183,6 @@ void HardSphereEngine<D, Rough>::predictAndImprove(int i, double horizon)
 }
 
 template<int D, bool Rough>
-void HardSphereEngine<D, Rough>::checkListDisplacement(double T) const
-{
-    const double limit2 = halfSkin2_;
-    for (std::size_t i = 0; i < p_.size(); ++i)
-    {
-        double dd = 0;
-        for (int d = 0; d < D; ++d)
-        {
-            const double x = h_[i].at(d, T) - h_[i].rb[d];
-            dd += x*x;
-        }
-        if (dd > limit2)
-        {
-            std::ostringstream os;
-            os << "neighbour list too small: particle " << p_.id[i] << " moved " << std::sqrt(dd)
-               << " m since the last list update at t <= " << T << " s, more than skin/2 = "
-               << std::sqrt(limit2) << " m, so collisions may have been missed. Increase "
-               << "neighbourList skin, decrease updateInterval or set rebuildOnSkinExit yes";
-            throw Error(os.str());
-        }
-    }
-}
-
-template<int D, bool Rough>
-void HardSphereEngine<D, Rough>::rebuildLists(double T)
-{
-    const auto t0 = std::chrono::steady_clock::now();
-    if (!buildRequested_ && !s_.neighbourList.rebuildOnSkinExit) checkListDisplacement(T);
-    for (std::size_t i = 0; i < h_.size(); ++i)
-        for (int d = 0; d < D; ++d) { h_[i].rb[d] = h_[i].at(d, T); centres_[d][i] = h_[i].rb[d]; }
-    nlist_.buildAll(centres_, p_.radius);
-    buildRequested_ = false;
-    ++stats_.listBuilds;
-    stats_.listSeconds += secondsSince(t0);
-}
-
-template<int D, bool Rough>
 Body<D> HardSphereEngine<D, Rough>::body(int k) const
 {
     Body<D> b;
@@ -459,24 +322,6 @@ void HardSphereEngine<D, Rough>::checkNoOverlap() const
             pairTime(i, *k, never, over);
             if (over) overlapError(i, *k, std::max(h_[i].t, h_[*k].t));
         }
-}
-
-template<int D, bool Rough>
-void HardSphereEngine<D, Rough>::overlapError(int i, int j, double T) const
-{
-    double rr = 0;
-    for (int d = 0; d < D; ++d)
-    {
-        const double dx = box_.minImage(d, h_[i].at(d, T) - h_[j].at(d, T));
-        rr += dx*dx;
-    }
-    const double sigma = h_[i].R + h_[j].R;
-    std::ostringstream os;
-    os << "particles " << p_.id[i] << " and " << p_.id[j] << " overlap at t = " << T
-       << " s (centre distance " << std::sqrt(rr) << " m, contact distance " << sigma
-       << " m): a collision was missed. Increase neighbourList skin or set rebuildOnSkinExit yes"
-       << " (or check the initial particle positions)";
-    throw Error(os.str());
 }
 
 template<int D>

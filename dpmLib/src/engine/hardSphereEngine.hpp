@@ -1,0 +1,87 @@
+// The exact hard-sphere event engine's class (private to engine/): per-particle next events, lazy moves.
+#pragma once
+#include "dpm/engine/eventEngine.hpp"
+#include "dpm/engine/collision.hpp"
+#include "dpm/engine/dynamics.hpp"
+
+#include <chrono>
+
+namespace dpm {
+namespace eventDetail {
+
+//- Partner codes of an event: >= 0 is a particle, walls are -1 - w.
+constexpr int noEvent = -1000;
+constexpr int skinEvent = -999;
+constexpr int wallCode(int w) { return -1 - w; }
+constexpr int wallOf(int code) { return -1 - code; }
+
+inline double secondsSince(std::chrono::steady_clock::time_point t0)
+{
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+struct Candidate { double time = never; int partner = noEvent; };
+
+} // namespace eventDetail
+
+using namespace eventDetail;
+
+template<int D, bool Rough>
+class HardSphereEngine final : public EventEngine<D>
+{
+public:
+    HardSphereEngine(ParticleStore<D>& p, const Settings& s, double startTime);
+
+    void advanceTo(double tEnd) override;
+    void predictAll(double horizon) override;
+    void rebuildLists(double time) override;
+    const EngineStats& stats() const override { return stats_; }
+    void setStats(const EngineStats& s) override { stats_ = s; }
+    double time() const override { return now_; }
+    void checkNoOverlap() const override;
+
+private:
+    // free flight
+    void advance(int i, double T);
+    struct Hot;
+    double pairTimeOf(const Hot& a, const Hot& b, double horizon, bool& overlapped) const;
+    double pairTime(int i, int j, double horizon, bool& overlapped) const;
+    Candidate ownEvent(int i, double horizon) const;
+    Candidate bestEvent(int i, double horizon, bool& overlapped) const;
+    // event handling
+    void processTop(double horizon);
+    Body<D> body(int k) const;
+    void storeBody(const Body<D>& b, int k);
+    void collidePair(int i, int j);
+    void collideWall(int i, int w);
+    void predictAndImprove(int i, double horizon);
+    void setEvent(int i, const Candidate& c);
+    void checkListDisplacement(double T) const;
+    [[noreturn]] void overlapError(int i, int j, double T) const;
+
+    ParticleStore<D>& p_;
+    Settings s_;
+    Box<D> box_;
+    NeighbourList<D> nlist_;
+    EventQueue queue_;
+    //- Hot per-particle state, one cache line for disks: position at time t, velocity,
+    //  radius and the list centre. Loaded from the store before a step, written back after.
+    struct alignas(64) Hot
+    {
+        double r[D], v[D], t, R, rb[D];
+        double at(int d, double T) const { return r[d] + v[d]*(T - t); }
+    };
+    void load();
+    void store();
+    std::vector<Hot> h_;
+    std::array<std::vector<double>, D> centres_;   // scratch for global list builds
+    std::vector<double> evTime_;
+    std::vector<int> evPartner_;
+    std::vector<unsigned> evPartnerCount_, count_;
+    double now_, nextRebuild_, maxRadius_ = 0, halfSkin2_;
+    bool buildRequested_ = true;
+    std::int64_t collisionsThisStep_ = 0;
+    EngineStats stats_;
+};
+
+} // namespace dpm

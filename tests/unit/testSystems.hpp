@@ -94,6 +94,20 @@ inline double enskogFrequency(const dpm::Settings& s, long N, double phi, double
     return (D == 2 ? 2.0*n*sigma : 4.0*n*sigma*sigma)*g*std::sqrt(M_PI*T);
 }
 
+//- Four equal disks (spheres of 1 mm, 1000 kg/m^3) at (0.002, 0.005), (0.006, 0.003),
+//  (0.012, 0.004), (0.018, 0.006) m moving at (1.3, 0), (0.7, 0), (0, -2.4), (0.5, -1.6) m/s:
+//  the hand-set field of the flow-structure and Table A1 tests.
+inline dpm::ParticleStore<2> fourHandSetDisks()
+{
+    dpm::ParticleStore<2> p;
+    const double R = 0.5e-3, rho = 1000;
+    p.add({0.002, 0.005}, {1.3, 0.0}, R, rho, 0);
+    p.add({0.006, 0.003}, {0.7, 0.0}, R, rho, 0);
+    p.add({0.012, 0.004}, {0.0, -2.4}, R, rho, 0);
+    p.add({0.018, 0.006}, {0.5, -1.6}, R, rho, 0);
+    return p;
+}
+
 //- The energy budget's closure (the integrator's error) of an inelastic (e 0.8) soft-sphere
 //  gas of 400 disks at phi 0.4 after 0.05 s (500 DT of 1e-4 s), relative to the energy the
 //  contacts dissipated, and that energy over the initial kinetic energy.

@@ -16,7 +16,8 @@
 #   sigterm             SIGTERM during a restart: the step ends, a complete restart point
 #                       and the summary ("stopped": "signal") are written, exit 128+15; a
 #                       restart from it runs on
-#   doubleSignal        two SIGTERMs: the process ends at once (no "Stopped by")
+#   doubleSignal        SIGTERM then SIGINT: the process ends at once on the second (exit
+#                       130 or 143, no "Stopped by")
 #   kill9               kill -9 at three moments of a run that writes every step (so the
 #                       kill lands in or between writes): each time a restart with
 #                       latestTime runs on from the latest complete time directory and
@@ -108,7 +109,10 @@ signalled() {  # name signals
     local pid=$!
     for _ in $(seq 600); do grep -q "^Time = 0.0045" "$c/log.hardSphereFoam" 2>/dev/null && break; sleep 0.1; done
     kill -TERM "$pid"
-    [ "$n" = 2 ] && { sleep 0.001; kill -TERM "$pid"; }
+    # a second signal right after: SIGINT, since a second SIGTERM still pending when the first
+    # is handled merges with it (standard signals are not queued) and a pause could let the
+    # first finish its restart point; the process ends on whichever comes second
+    [ "$n" = 2 ] && kill -INT "$pid"
     wait "$pid"; local rc=$?
     echo "$rc"
 }
@@ -130,7 +134,7 @@ if [ -z "$only" ] || [ "$only" = sigterm ]; then
 fi
 if [ -z "$only" ] || [ "$only" = doubleSignal ]; then
     rc="$(signalled doubleSignal 2)"
-    if [ "$rc" = 143 ] && ! grep -q "Stopped by" "$work/doubleSignal/log.hardSphereFoam"; then
+    if { [ "$rc" = 143 ] || [ "$rc" = 130 ]; } && ! grep -q "Stopped by" "$work/doubleSignal/log.hardSphereFoam"; then
         echo "ok   doubleSignal (exit $rc, ended at once)"
     else
         echo "FAIL doubleSignal: exit $rc"; failed=$((failed + 1)); tail -5 "$work/doubleSignal/log.hardSphereFoam"

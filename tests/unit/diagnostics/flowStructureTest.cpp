@@ -1,5 +1,6 @@
 // Flow-structure measures on hand-set velocity fields: granular temperature, E_conv,
 // E_gran, Froude numbers, solids fraction fluctuation; probes and tracers.
+#include "../testSystems.hpp"
 #include "dpm/diagnostics/flowStructure.hpp"
 #include "dpm/core/error.hpp"
 #include "dpm/diagnostics/probes.hpp"
@@ -15,16 +16,7 @@ namespace {
 
 // Two cells side by side (0.02 x 0.01 m, 2 x 1 cells): cell 0 holds two particles moving
 // at (1 +- 0.3, 0), cell 1 two at (0, -2 +- 0.4) and (0.5, -2). Equal masses m.
-ParticleStore<2> handSetParticles()
-{
-    ParticleStore<2> p;
-    const double R = 0.5e-3, rho = 1000;
-    p.add({0.002, 0.005}, {1.3, 0.0}, R, rho, 0);
-    p.add({0.006, 0.003}, {0.7, 0.0}, R, rho, 0);
-    p.add({0.012, 0.004}, {0.0, -2.4}, R, rho, 0);
-    p.add({0.018, 0.006}, {0.5, -1.6}, R, rho, 0);
-    return p;
-}
+ParticleStore<2> handSetParticles() { return dpmTest::fourHandSetDisks(); }
 
 } // namespace
 

@@ -1,4 +1,5 @@
 // Table A1's columns (thesis appendix 1) on hand-set states and hand-set sample series.
+#include "../testSystems.hpp"
 #include "dpm/diagnostics/tableA1.hpp"
 
 #include <cmath>
@@ -11,16 +12,7 @@ namespace {
 
 // Four equal disks (spheres of 1 mm, 1000 kg/m^3) at (1.3, 0), (0.7, 0), (0, -2.4),
 // (0.5, -1.6) m/s; mean velocity (0.625, -1).
-ParticleStore<2> handSetParticles()
-{
-    ParticleStore<2> p;
-    const double R = 0.5e-3, rho = 1000;
-    p.add({0.002, 0.005}, {1.3, 0.0}, R, rho, 0);
-    p.add({0.006, 0.003}, {0.7, 0.0}, R, rho, 0);
-    p.add({0.012, 0.004}, {0.0, -2.4}, R, rho, 0);
-    p.add({0.018, 0.006}, {0.5, -1.6}, R, rho, 0);
-    return p;
-}
+ParticleStore<2> handSetParticles() { return dpmTest::fourHandSetDisks(); }
 
 } // namespace
 

@@ -305,6 +305,8 @@ long_test(hardSphereFoam.bubblingBedSoftSphereDeveloped 7200 ${CASE} bubblingBed
     --check "between(0.97, s['pressureDropToWeightRatio'], 1.03)"
     --check "less(s['maxMomentumExchangeRelativeError'], 1e-12)"
     --check "less(s['model_maxOverlapFraction'], 0.08)")
+# The 1-hour soak of the bubbling bed (issue 11; tests/cases/soak.sh states its bounds).
+long_test(hardSphereFoam.soak 4200 ${CMAKE_CURRENT_SOURCE_DIR}/cases/soak.sh 3600)
 case_test(hardSphereFoam.idealGasNeedsFaceMomentum bubblingBed fail
     --set system/fvSolution PIMPLE/faceMomentum no
     --set ${GASP} densityModel idealGas

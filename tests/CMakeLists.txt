@@ -227,6 +227,12 @@ case_test(hardSphereFoam.bubblingBedFirstSteps bubblingBed ok --args 0.01
     --check "near(s['simulatedTime'], float(args[0]), 1e-12) and isfile(args[0] + '/alphaMean')"
     --check "s['particleSnapshots'] == round(s['simulatedTime']/foam('system/controlDict', 'writeInterval'))"
     --check "s['nParticles'] == foam('${P}', 'initialParticles/nParticles')"
+    # the particles as an OpenFOAM cloud at every write time (diagnostics.cloud): the same
+    # particles in the same order as the HDF5 snapshots, positions to the rounding of
+    # OpenFOAM's barycentric round trip (measured 8e-17 m), velocities exactly (17 digits),
+    # every disk in the slab's mid-plane; foamToVTK (OpenFOAM's reader) sees all of them
+    --check "(lambda c: c['times'] == s['particleSnapshots'] and c['ids'] and less(c['dx'], 1e-12) and c['dv'] == 0 and c['z'] == {round(mesh_mid_z(), 12)})(cloud_vs_snapshots('particles'))"
+    --check "vtk_cloud_points('particles') == s['nParticles']"
     # the momentum the gas loses is what the particles gain, in every step: rounding of the
     # cell sums (measured 1e-14)
     --check "less(s['maxMomentumExchangeRelativeError'], 1e-12)"

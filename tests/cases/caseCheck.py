@@ -20,7 +20,8 @@ Names an expression can use:
   near(x, ref, rtol)  |x/ref - 1| <= rtol;  between(lo, x, hi)  lo < x < hi;
                       less(x, bound)  x < bound
   and the formulas: ergun_gradient, u_mf_ergun, ideal_gas_density, terminal_velocity,
-  enskog_frequency_2d, patch_faces, picture_contrast; math's names (pi, sqrt, ...).
+  enskog_frequency_2d, patch_faces, picture_contrast; the cloud readers
+  cloud_vs_snapshots, vtk_cloud_points, mesh_mid_z; math's names (pi, sqrt, ...).
 near, between and less print their operands, so a run shows the measured values and a failure
 says by how much it missed. Exit status: the number of false expressions (0: all true).
 """
@@ -137,6 +138,65 @@ def picture_contrast(png):
     contrast = float(matplotlib.image.imread(png)[..., :3].std())
     print(f"    picture_contrast: {png}: {contrast:.3f}")
     return contrast
+
+
+def _foam_list(path):
+    """The rows of an ASCII OpenFOAM List/IOField file, one a line: a scalar, a label or a
+    vector (the positions file's trailing cell label kept as a fourth column)."""
+    lines = open(path).read().split("FoamFile", 1)[1].split("}", 1)[1].splitlines()
+    lines = [l.split("//")[0].strip() for l in lines]
+    k = next(i for i, l in enumerate(lines) if l.isdigit())
+    n, rows = int(lines[k]), []
+    for l in lines[k + 2:]:
+        if l == ")":
+            break
+        rows.append([float(v) for v in l.replace("(", " ").replace(")", " ").split()])
+    if len(rows) != n:
+        raise ValueError(f"{path}: {len(rows)} rows, header says {n}")
+    return rows
+
+
+def cloud_vs_snapshots(cloud):
+    """Every write time's <time>/lagrangian/<cloud> against the HDF5 snapshot of the same
+    time (postProcessing/particles): times compared, largest position difference (m),
+    largest velocity difference (m/s), whether ids agree in order, the z values seen."""
+    import h5py
+    snaps = {}
+    for f in sorted(os.listdir("postProcessing/particles")):
+        if f.endswith(".h5"):
+            with h5py.File(os.path.join("postProcessing/particles", f), "r") as h:
+                snaps[float(h.attrs["time"])] = (h["id"][()], h["position"][()], h["velocity"][()])
+    out = {"times": 0, "dx": 0.0, "dv": 0.0, "ids": True, "z": set()}
+    for t, (ids, x, v) in snaps.items():
+        d = next((e for e in os.listdir(".") if re.fullmatch(r"[0-9.e+-]+", e) and float(e) == t), None)
+        if d is None or not os.path.isdir(f"{d}/lagrangian/{cloud}"):
+            continue
+        pos = _foam_list(f"{d}/lagrangian/{cloud}/positions")
+        vel = _foam_list(f"{d}/lagrangian/{cloud}/U")
+        cid = [int(r[0]) for r in _foam_list(f"{d}/lagrangian/{cloud}/id")]
+        out["times"] += 1
+        out["ids"] = out["ids"] and cid == [int(i) for i in ids]
+        out["dx"] = max(out["dx"], max(abs(a - b) for p, q in zip(pos, x) for a, b in zip(p[:3], q)))
+        out["dv"] = max(out["dv"], max(abs(a - b) for p, q in zip(vel, v) for a, b in zip(p, q)))
+        out["z"].update(round(p[2], 12) for p in pos)
+    print(f"    cloud_vs_snapshots: {cloud}: {out}")
+    return out
+
+
+def mesh_mid_z():
+    """The z half-way between the mesh's lowest and highest points (constant/polyMesh)."""
+    z = [p[2] for p in _foam_list("constant/polyMesh/points")]
+    return 0.5*(min(z) + max(z))
+
+
+def vtk_cloud_points(cloud):
+    """Number of points foamToVTK writes for the cloud at the latest time (OpenFOAM's own
+    reader of lagrangian/<cloud>)."""
+    subprocess.run(["foamToVTK", "-latestTime", "-no-internal", "-no-boundary"], capture_output=True, check=True)
+    vtp = [os.path.join(r, f) for r, _, fs in os.walk(f"VTK/lagrangian/{cloud}") for f in fs if f.endswith(".vtp")]
+    n = sum(int(m) for f in vtp for m in re.findall(r"NumberOfPoints='(\d+)'", open(f, errors="replace").read(4000)))
+    print(f"    vtk_cloud_points: {cloud}: {n} in {vtp}")
+    return n
 
 
 def case_values():

@@ -60,7 +60,8 @@ void Diagnostics<D>::openOutput(double restartTime)
     if (tracers_) tracers_->open(restartTime);
     if (s_.particleOutput)
         series_ = std::make_unique<ParticleSeries>(dir_ + "/particles", restartTime >= 0,
-                                                   restartTime >= 0 ? restartTime : 0.0);
+                                                   restartTime >= 0 ? restartTime : 0.0,
+                                                   s_.particlePlaneZ);
     if (restartTime < 0) sample(nullptr);                 // a restart has its rows already
 }
 

@@ -77,15 +77,25 @@ double spin(const ParticleStore<D>& p, int c, std::size_t i)
     return p.rotating && k >= 0 && k < rotationComponents<D> ? p.omega[k][i] : 0.0;
 }
 
+//- 0, 1, ..., n - 1: the vertex of each Polyvertex cell (ParaView's Xdmf3 readers need it).
+std::vector<std::int64_t> vertexList(std::size_t n)
+{
+    std::vector<std::int64_t> c(n);
+    for (std::size_t i = 0; i < n; ++i) c[i] = static_cast<std::int64_t>(i);
+    return c;
+}
+
 template<int D>
-void writeSnapshot(const std::string& h5Name, const std::string& file, const ParticleStore<D>& p, double time)
+void writeSnapshot(const std::string& h5Name, const std::string& file, const ParticleStore<D>& p,
+                   double time, double planeZ)
 {
     const std::size_t n = p.size();
     Handle h5(checked(H5Fcreate(h5Name.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
                       file, "creating the file"), H5Fclose);
     writeDataset(h5.get(), "id", p.id, 1, file);
+    writeDataset(h5.get(), "connectivity", vertexList(n), 1, file);
     writeDataset(h5.get(), "position", threeColumns(n, [&](int c, std::size_t i)
-        { return c < D ? p.positionAt(c, i, time) : 0.0; }), 3, file);
+        { return c < D ? p.positionAt(c, i, time) : planeZ; }), 3, file);
     writeDataset(h5.get(), "velocity", threeColumns(n, [&](int c, std::size_t i)
         { return c < D ? p.v[c][i] : 0.0; }), 3, file);
     writeDataset(h5.get(), "angularVelocity", threeColumns(n, [&](int c, std::size_t i)
@@ -127,7 +137,9 @@ void writeGrid(std::ostream& os, const std::string& h5, double time, std::size_t
     os << "      <Grid Name=\"" << name << "\" GridType=\"Uniform\">\n"
        << "        <Time Value=\"" << formatDouble(time) << "\"/>\n"
        << "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n
-       << "\" NodesPerElement=\"1\"/>\n"
+       << "\" NodesPerElement=\"1\">\n"
+       << "          " << dataItem(h5, "connectivity", n, 1, "Int") << "\n"
+       << "        </Topology>\n"
        << "        <Geometry GeometryType=\"XYZ\">\n"
        << "          " << dataItem(h5, "position", n, 3, "Float") << "\n"
        << "        </Geometry>\n";
@@ -150,13 +162,13 @@ const char* const indexName = "particles.xdmf";
 } // namespace
 
 template<int D>
-void writeParticlesHDF5(const std::string& file, const ParticleStore<D>& p, double time)
+void writeParticlesHDF5(const std::string& file, const ParticleStore<D>& p, double time, double planeZ)
 {
     const std::string tmp = file + ".tmp";
     const QuietHdf5 quiet;
     try
     {
-        writeSnapshot(tmp, file, p, time);
+        writeSnapshot(tmp, file, p, time, planeZ);
         renameOver(tmp, file);
     }
     catch (...)
@@ -167,7 +179,8 @@ void writeParticlesHDF5(const std::string& file, const ParticleStore<D>& p, doub
     }
 }
 
-ParticleSeries::ParticleSeries(const std::filesystem::path& dir, bool append, double keepUpTo) : dir_(dir)
+ParticleSeries::ParticleSeries(const std::filesystem::path& dir, bool append, double keepUpTo, double planeZ)
+    : dir_(dir), planeZ_(planeZ)
 {
     std::error_code ec;
     fs::create_directories(dir_, ec);
@@ -196,7 +209,7 @@ std::vector<double> ParticleSeries::times() const
 template<int D>
 void ParticleSeries::write(const ParticleStore<D>& p, double time)
 {
-    writeParticlesHDF5((dir_/snapshotName(entries_.size())).string(), p, time);
+    writeParticlesHDF5((dir_/snapshotName(entries_.size())).string(), p, time, planeZ_);
     entries_.push_back({time, p.size()});
     writeIndex();
 }
@@ -242,8 +255,8 @@ void ParticleSeries::readIndex()
                     + " was not written by ParticleSeries");
 }
 
-template void writeParticlesHDF5<2>(const std::string&, const ParticleStore<2>&, double);
-template void writeParticlesHDF5<3>(const std::string&, const ParticleStore<3>&, double);
+template void writeParticlesHDF5<2>(const std::string&, const ParticleStore<2>&, double, double);
+template void writeParticlesHDF5<3>(const std::string&, const ParticleStore<3>&, double, double);
 template void ParticleSeries::write<2>(const ParticleStore<2>&, double);
 template void ParticleSeries::write<3>(const ParticleStore<3>&, double);
 

@@ -44,9 +44,12 @@ dpmCouplingOf<D>::dpmCouplingOf
     bed_(phase_, voidFraction_, inlet_, restartTime_),
     forces_(phase_, restartTime_),
     fields_(phase_, diagnosticsSwitch(props, "particleFields"), diagnosticsSwitch(props, "timeAverages")),
+    cloud_(phase_, diagnosticsSwitch(props, "cloud") ? "particles" : ""),
     progressInterval_(dpmDictionary::readProgressInterval(props))
 {
-    dpm::DiagnosticsSettings ds = dpmDictionary::readDiagnostics(props, {"particleFields", "timeAverages"});
+    dpm::DiagnosticsSettings ds = dpmDictionary::readDiagnostics(props, {"particleFields", "timeAverages", "cloud"});
+    // 2-D particle snapshots in the slab's mid-plane, where the cloud's particles lie too
+    ds.particlePlaneZ = cloud_.planeZ();
     // Table A1's window and E_pot,mf: the coupling's statistics window and eps_mf
     ds.statisticsStartTime = coupling_.statisticsStartTime;
     ds.voidFractionMf = coupling_.minimumFluidizationVoidFraction;
@@ -98,6 +101,7 @@ void dpmCouplingOf<D>::prepareWrite()
     fields_.update(voidFraction_.eps());
     try { diagnostics_->writeParticles(); }
     catch (const dpm::Error& e) { couplingFatal(e.what()); }
+    cloud_.write();
 }
 
 

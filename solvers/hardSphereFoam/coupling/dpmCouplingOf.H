@@ -10,6 +10,7 @@
 #include "forceBalance.H"
 #include "inletVelocity.H"
 #include "momentumExchange.H"
+#include "particleCloud.H"
 #include "particleFields.H"
 #include "particlePhase.H"
 #include "voidFractionExchange.H"
@@ -68,6 +69,7 @@ private:
     bedMonitor<D> bed_;
     forceBalance<D> forces_;
     particleFields<D> fields_;
+    particleCloud<D> cloud_;
     std::unique_ptr<dpm::Diagnostics<D>> diagnostics_;
     dpm::RunStart start_;
     clockTime clock_;

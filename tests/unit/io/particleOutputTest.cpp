@@ -88,6 +88,10 @@ void expectFile(const fs::path& file, const Expected& e, double time)
     const auto id = readDataset<std::int64_t>(file, "id", H5T_NATIVE_INT64, H5T_INTEGER);
     EXPECT_EQ(id.dims, std::vector<hsize_t>{n});
     EXPECT_EQ(id.values, e.id);
+    // one vertex per Polyvertex cell, in storage order (what ParaView's Xdmf3 readers read)
+    const auto conn = readDataset<std::int64_t>(file, "connectivity", H5T_NATIVE_INT64, H5T_INTEGER);
+    EXPECT_EQ(conn.dims, std::vector<hsize_t>{n});
+    for (hsize_t i = 0; i < conn.values.size(); ++i) EXPECT_EQ(conn.values[i], static_cast<std::int64_t>(i));
     const std::pair<const char*, const std::vector<double>*> rows[] = {
         {"position", &e.position}, {"velocity", &e.velocity}, {"angularVelocity", &e.spin}};
     for (const auto& [name, values] : rows)
@@ -129,7 +133,8 @@ ParticleStore<3> twoSpheres()
 
 } // namespace
 
-// Disks: z = 0, the spin about z in the third column, positions moved to the output time.
+// Disks: z = planeZ (default 0), the spin about z in the third column, positions moved to
+// the output time.
 TEST_F(ParticleOutput, DisksReadBackExactly)
 {
     ParticleStore<2> p;
@@ -148,6 +153,11 @@ TEST_F(ParticleOutput, DisksReadBackExactly)
     e.spin = {0, 0, 3.5, 0, 0, -40.0};
     e.radius = {1e-3, 2e-3};
     expectFile(dir/"disks.h5", e, time);
+
+    // in hardSphereFoam's slab the disks lie in its mid-plane: z exactly as given
+    writeParticlesHDF5((dir/"midPlane.h5").string(), p, time, 0.004745);
+    e.position[2] = e.position[5] = 0.004745;
+    expectFile(dir/"midPlane.h5", e, time);
 }
 
 TEST_F(ParticleOutput, SpheresReadBackExactly)
@@ -189,6 +199,9 @@ TEST_F(ParticleOutput, SeriesListsEverySnapshot)
     EXPECT_EQ(allMatches(xdmf, ">([^<>]*):/position<"),
               (std::vector<std::string>{"particles_000000.h5", "particles_000001.h5", "particles_000002.h5"}));
     EXPECT_EQ(allMatches(xdmf, "TopologyType=\"(Polyvertex)\"").size(), 3u);
+    // each topology lists its vertices (without, the Xdmf3 readers show 0 cells)
+    EXPECT_EQ(allMatches(xdmf, "<Topology[^>]*>\\s*<DataItem Dimensions=\"2\" NumberType=\"Int\"[^>]*>"
+                               "particles_00000[0-2].h5:/(connectivity)</DataItem>\\s*</Topology>").size(), 3u);
     EXPECT_EQ(allMatches(xdmf, "Dimensions=\"(2 3)\"").size(), 3u*3u);   // position, velocity, spin
     EXPECT_EQ(xdmf.find(dir.string()), std::string::npos);             // relative paths only
     for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(readTime(out/ParticleSeries::snapshotName(k)), times[k]);

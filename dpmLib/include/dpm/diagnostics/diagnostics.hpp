@@ -29,6 +29,7 @@ struct DiagnosticsSettings
     std::vector<long long> tracers; // particle ids followed (hardSphereFoam)
     double statisticsStartTime = 0; // Table A1's window starts here (energyBudget)
     double voidFractionMf = 0.4;    // eps_mf of Table A1's E_pot,mf (Table 3.1)
+    double particlePlaneZ = 0;      // 2-D: z of the particle snapshots (hardSphereFoam: mid-slab)
     bool any() const
     { return energyBudget || flowStructure || particleOutput || !probes.empty() || !tracers.empty(); }
 };

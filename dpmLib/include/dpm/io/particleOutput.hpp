@@ -11,18 +11,21 @@
 namespace dpm {
 
 //- Write the particles at `time` to the HDF5 file `file`: datasets /id (int64, N),
-//  /position, /velocity, /angularVelocity (double, N x 3; z = 0 in 2-D, where the
+//  /connectivity (int64, 0 ... N - 1: one vertex per cell), /position, /velocity,
+//  /angularVelocity (double, N x 3; z = planeZ in 2-D, where the
 //  spin about z goes to the third column; zeros without rotation) and /radius (N),
 //  and the double attribute `time` on the root group. Positions are taken at `time`
 //  (lazy moves applied). Written to file + ".tmp", then renamed, so a reader never
 //  sees half a file. Throws dpm::Error naming the file on any failure.
 template<int D>
-void writeParticlesHDF5(const std::string& file, const ParticleStore<D>& p, double time);
+void writeParticlesHDF5(const std::string& file, const ParticleStore<D>& p, double time, double planeZ = 0.0);
 
 //- A time series of particle snapshots in one directory: particles_<k>.h5 (k = 000000,
 //  000001, ...) and particles.xdmf (XDMF 2, read by ParaView's Xdmf readers), a temporal
-//  collection of Polyvertex grids with the attributes id, velocity, angularVelocity and
-//  radius. Paths in the XDMF file are relative to the directory, so it can be moved.
+//  collection of Polyvertex grids (with their connectivity, which the Xdmf3 readers need)
+//  with the attributes id, velocity, angularVelocity and radius. Paths in the XDMF file
+//  are relative to the directory, so it can be moved. 2-D particles lie at z = planeZ
+//  (hardSphereFoam: the mid-plane of the one-cell-thick slab).
 class ParticleSeries
 {
 public:
@@ -32,7 +35,8 @@ public:
     //  With append, entries later than `keepUpTo` are dropped (a restart from an earlier
     //  write time overwrites them).
     explicit ParticleSeries(const std::filesystem::path& dir, bool append = false,
-                            double keepUpTo = std::numeric_limits<double>::infinity());
+                            double keepUpTo = std::numeric_limits<double>::infinity(),
+                            double planeZ = 0.0);
 
     //- Write the next snapshot and rewrite particles.xdmf listing every snapshot so far.
     template<int D>
@@ -51,6 +55,7 @@ private:
     void writeIndex() const;
 
     std::filesystem::path dir_;
+    double planeZ_;
     std::vector<Entry> entries_;
 };
 

@@ -20,6 +20,8 @@ Description
 
 #include "dpmDictionary.H"
 #include "stopSignal.H"
+#include "progressMeter.H"
+#include "logPrecision.H"
 
 #include <cstdlib>
 #include "dpm/core/error.hpp"
@@ -36,6 +38,7 @@ int main(int argc, char *argv[])
     // a number beyond a double (1e400) would stop OpenFOAM's parser on a floating-point trap
     dpmDictionary::checkNumberRange(args.path()/"system"/"controlDict");
     #include "createTime.H"
+    restoreLogPrecision();
 
     // a number beyond a double (1e400) would stop the parser on a floating-point exception
     dpmDictionary::checkNumberRange(runTime.path()/runTime.constant()/"dpmProperties");
@@ -95,18 +98,11 @@ int main(int argc, char *argv[])
         // SIGTERM/SIGINT: finish the step, write the summary marked "stopped": "signal"
         stopSignal::install();
         clockTime clock;
-        scalar lastReport = 0;
+        progressMeter progress(runTime.startTime().value(), runTime.endTime().value(), progressInterval);
         for (label k = 0; k < nSteps && !stopSignal::received(); ++k)
         {
             run->step();
-            const scalar wall = clock.elapsedTime();
-            if (wall - lastReport >= progressInterval || k + 1 == nSteps)
-            {
-                lastReport = wall;
-                Info<< "Time = " << run->time() << "  wall = " << wall << " s  left ~ "
-                    << wall/(k + 1)*(nSteps - k - 1) << " s  collisions/s = "
-                    << run->stats().collisions()/max(wall, SMALL) << endl;
-            }
+            progress.step(run->time(), clock.elapsedTime(), run->stats().collisions(), k + 1 == nSteps);
         }
 
         const fileName dir(runTime.globalPath()/"postProcessing");

@@ -25,6 +25,7 @@ Description
 #include "dpmDictionary.H"
 #include "restartPoint.H"
 #include "stopSignal.H"
+#include "logPrecision.H"
 
 #include <cstdlib>
 
@@ -42,6 +43,7 @@ int main(int argc, char *argv[])
     dpmDictionary::checkNumberRange(args.path()/"system"/"controlDict");
     autoPtr<Time> runTimePtr(restartPoint::createTime(args));
     Time& runTime = runTimePtr();
+    restoreLogPrecision();
     if (!restartPoint::anythingToDo(runTime)) return 0;
     #include "createMesh.H"
     #include "createControl.H"
@@ -54,6 +56,7 @@ int main(int argc, char *argv[])
     while (runTime.run())
     {
         ++runTime;
+        restoreLogPrecision();      // a modified controlDict was re-read (runTimeModifiable)
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
         // Particles -> gas: void fraction (eqs. 2.44-2.48) and the drag coefficients of

@@ -6,6 +6,8 @@
 #include "OSspecific.H"
 #include "Switch.H"
 
+#include <sstream>
+
 #include "dpm/core/error.hpp"
 
 namespace Foam
@@ -45,7 +47,7 @@ dpmCouplingOf<D>::dpmCouplingOf
     forces_(phase_, restartTime_),
     fields_(phase_, diagnosticsSwitch(props, "particleFields"), diagnosticsSwitch(props, "timeAverages")),
     cloud_(phase_, diagnosticsSwitch(props, "cloud") ? "particles" : ""),
-    progressInterval_(dpmDictionary::readProgressInterval(props))
+    progress_(mesh.time().value(), mesh.time().endTime().value(), dpmDictionary::readProgressInterval(props))
 {
     dpm::DiagnosticsSettings ds = dpmDictionary::readDiagnostics(props, {"particleFields", "timeAverages", "cloud"});
     // 2-D particle snapshots in the slab's mid-plane, where the cloud's particles lie too
@@ -109,6 +111,7 @@ template<int D>
 void dpmCouplingOf<D>::evolve(const gasFields& f)
 {
     const auto t0 = std::chrono::steady_clock::now();
+    checkDeltaT();
     last_ = &f;
     rowDue_ = reached(phase_.now(), nextRow_, phase_.deltaT());
     // the cell pressure gradient: the cell form's particle force, and a column of the rows
@@ -152,6 +155,19 @@ void dpmCouplingOf<D>::stepParticles()
 
 
 template<int D>
+void dpmCouplingOf<D>::checkDeltaT() const
+{
+    const double dt = mesh_.time().deltaTValue();
+    if (std::abs(dt - phase_.deltaT()) <= 1e-9*phase_.deltaT()) return;
+    std::ostringstream os;
+    os << "deltaT in system/controlDict changed during the run to " << dt << " s (runTimeModifiable): the"
+       << " particles step with the " << phase_.deltaT() << " s of the start. Put deltaT back, or stop"
+       << " (stopAt writeNow) and restart from the last write time with the new deltaT";
+    couplingFatal(os.str());
+}
+
+
+template<int D>
 void dpmCouplingOf<D>::checkParticleSpeed() const
 {
     const auto& part = phase_.sim().particles();
@@ -187,14 +203,10 @@ void dpmCouplingOf<D>::write()
 template<int D>
 void dpmCouplingOf<D>::writeProgress()
 {
-    const double wall = clock_.elapsedTime();
-    const double t = phase_.now(), end = mesh_.time().endTime().value();
-    if (wall - lastProgress_ < progressInterval_ && !reached(t, end, phase_.deltaT())) return;
-    lastProgress_ = wall;
-    const double done = t - start_.startTime;
-    Info<< "Progress: t = " << t << " s, wall " << wall << " s, left ~ "
-        << (done > 0 ? std::max(wall/done*(end - t), 0.0) : 0.0) << " s, collisions/s "
-        << (wall > 0 ? phase_.sim().stats().collisions()/wall : 0.0) << endl;
+    const double t = phase_.now();
+    progress_.setEndTime(mesh_.time().endTime().value());
+    progress_.step(t, clock_.elapsedTime(), phase_.sim().stats().collisions(),
+                   reached(t, mesh_.time().endTime().value(), phase_.deltaT()));
 }
 
 

@@ -5,6 +5,7 @@
 #include "dpmCoupling.H"
 #include "IOdictionary.H"
 #include "clockTime.H"
+#include "progressMeter.H"
 #include "bedMonitor.H"
 #include "couplingSettings.H"
 #include "forceBalance.H"
@@ -56,6 +57,8 @@ private:
     void locateOutlet();
     void checkStall(long long collisions, double wallSeconds);
     void writeProgress();
+    //- A fatal error when controlDict's deltaT was changed during the run.
+    void checkDeltaT() const;
     void writeVoidFractionProfile() const;
 
     const fvMesh& mesh_;
@@ -73,8 +76,7 @@ private:
     std::unique_ptr<dpm::Diagnostics<D>> diagnostics_;
     dpm::RunStart start_;
     clockTime clock_;
-    const double progressInterval_;
-    double lastProgress_ = 0;
+    progressMeter progress_;
     //- Rows of the .dat series every diagnostics sampleInterval (0: every step); the
     //  force balance is the mean since the last row. The statistics use every step.
     double rowInterval_ = 0, nextRow_ = -1;

@@ -1,0 +1,1 @@
+# plotting: the modules of bin/plotBed (reading a finished 2-D case, figures, bubble analysis).

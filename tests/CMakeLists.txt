@@ -265,7 +265,7 @@ case_test(hardSphereFoam.bubblingBedFirstSteps bubblingBed ok --args 0.01
     --check "less(abs(s['probe0MeanVoidFraction'] - s['bedVoidFraction']), 0.02) and less(s['probe0StdVoidFraction'], 0.01)"
     # the pictures show something: a blank or one-colour picture has RGB std near 0
     # (measured 0.13 to 0.35; the threshold of tests/plot/testPlotBed.py)
-    --check "all(picture_contrast('postProcessing/' + f + '.png') > 0.05 for f in ('particles', 'voidFraction', 'pressureDrop', 'energyFractions', 'granularTemperature', 'voidFractionHistograms'))")
+    --check "all(picture_contrast('postProcessing/' + f + '.png') > 0.05 for f in ('particles', 'voidFraction', 'pressureDrop', 'energyFractions', 'granularTemperature', 'voidFractionHistograms', 'bedHeight', 'pressureSpectrum', 'bubbles'))")
 # The bubbling bed's first 100 steps with particleModel softSphere (kn for a 2% overlap at
 # 1 m/s, 34 sub-steps per DT): the momentum exchange is exact in every step (rounding,
 # measured 1e-14) and the particles' momentum budget closes (measured 3e-13 of the weight):
@@ -358,9 +358,13 @@ set_tests_properties(hardSphereFoam.minimumFluidizationCurve PROPERTIES LABELS "
 # Issue 11: bad input refused before anything is written, write and restart faults
 # (tests/faultTests.cmake; docs/user/faults.md lists them).
 include(${CMAKE_CURRENT_SOURCE_DIR}/faultTests.cmake)
-# bin/plotBed on a small synthetic case: five PNGs that show the bed; missing data named.
+# bin/plotBed on a small synthetic case: the PNGs show the bed, fields ASCII and binary read
+# alike in grid order, the animation's frames; missing data named.
 add_test(NAME plotBedScript COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot/testPlotBed.py)
 set_tests_properties(plotBedScript PROPERTIES LABELS unit)
+# plotBed's analyses against known answers: spectrum, bubbles, bed height.
+add_test(NAME plotBedAnalysis COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot/testBedAnalysis.py)
+set_tests_properties(plotBedAnalysis PROPERTIES LABELS unit)
 # Exact restart: 0 -> 0.004 s straight, and 0 -> 0.002 s then restarted to 0.004 s, end
 # with byte-identical particle state (every dataset, by name), gas fields and series rows.
 add_test(NAME hardSphereFoam.restartIdentity COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/restart/restartIdentity.sh)

@@ -265,7 +265,10 @@ case_test(hardSphereFoam.bubblingBedFirstSteps bubblingBed ok --args 0.01
     --check "less(abs(s['probe0MeanVoidFraction'] - s['bedVoidFraction']), 0.02) and less(s['probe0StdVoidFraction'], 0.01)"
     # the pictures show something: a blank or one-colour picture has RGB std near 0
     # (measured 0.13 to 0.35; the threshold of tests/plot/testPlotBed.py)
-    --check "all(picture_contrast('postProcessing/' + f + '.png') > 0.05 for f in ('particles', 'voidFraction', 'pressureDrop', 'energyFractions', 'granularTemperature', 'voidFractionHistograms', 'bedHeight', 'pressureSpectrum', 'bubbles'))")
+    --check "all(picture_contrast('postProcessing/' + f + '.png') > 0.05 for f in ('particles', 'voidFraction', 'pressureDrop', 'energyFractions', 'granularTemperature', 'voidFractionHistograms', 'bedHeight', 'bubbles'))"
+    # 10 ms hold 10 pressure-drop samples (sampleInterval 1 ms), too few for a spectrum
+    # (plotBed needs 32 and notes it): no pressureSpectrum.png; plotBed.json still written
+    --check "not isfile('postProcessing/pressureSpectrum.png') and isfile('postProcessing/plotBed.json')")
 # The bubbling bed's first 100 steps with particleModel softSphere (kn for a 2% overlap at
 # 1 m/s, 34 sub-steps per DT): the momentum exchange is exact in every step (rounding,
 # measured 1e-14) and the particles' momentum budget closes (measured 3e-13 of the weight):

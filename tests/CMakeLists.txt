@@ -222,6 +222,9 @@ case_test(hardSphereFoam.wrongDimension tests/cases/fixedBed fail
 # the top-level ./Allrun uses it), then bin/plotBed on the result.
 case_test(hardSphereFoam.bubblingBedFirstSteps bubblingBed ok --args 0.01
     --set system/controlDict writeInterval 0.005
+    # statistics from the start (the tutorial's start at 2 s, the developed bed)
+    --set ${P} coupling/statisticsStartTime 0
+    --set system/controlDict functions/average/timeStart 0
     --run "${CMAKE_CURRENT_SOURCE_DIR}/../bin/plotBed ."
     # ./Allrun 0.01 stopped there; the particle snapshots at every write time
     --check "near(s['simulatedTime'], float(args[0]), 1e-12) and isfile(args[0] + '/alphaMean')"
@@ -374,6 +377,11 @@ set_tests_properties(plotBedScript PROPERTIES LABELS unit)
 # plotBed's analyses against known answers: spectrum, bubbles, bed height.
 add_test(NAME plotBedAnalysis COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot/testBedAnalysis.py)
 set_tests_properties(plotBedAnalysis PROPERTIES LABELS unit)
+# OpenFOAM's fieldAverage of alpha, p, U, solidsFraction, Theta, Us gives the project's own
+# timeAverages to rounding (1e-12; measured 4e-15) over the same steps, and both on for one
+# field is refused (tests/cases/fieldAverage.sh).
+add_test(NAME hardSphereFoam.fieldAverage COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/fieldAverage.sh)
+set_tests_properties(hardSphereFoam.fieldAverage PROPERTIES LABELS case ENVIRONMENT OMP_NUM_THREADS=1)
 # Exact restart: 0 -> 0.004 s straight, and 0 -> 0.002 s then restarted to 0.004 s, end
 # with byte-identical particle state (every dataset, by name), gas fields and series rows.
 add_test(NAME hardSphereFoam.restartIdentity COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/restart/restartIdentity.sh)

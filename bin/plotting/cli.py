@@ -22,7 +22,11 @@ Writes into <caseDir>/postProcessing/ and prints the path of every file written,
   energyFractions.png      energy fractions f_i (eq. 2.64) and the closure error
   granularTemperature.png  granular temperature Theta, log colour scale (+ time average)
   voidFractionHistograms.png  when the run has probes
-  plotBed.json             the numbers: dominant frequency, bubble statistics, bed height
+  plotBed.json             the numbers: dominant frequency, bubble statistics, bed height,
+                           the verdict's numbers
+At the end the verdict (on stderr): the regime (fixed bed below u_mf; no bubbles; slugging
+when a bubble of 2/3 of the width or more is there at a quarter of the write times or
+more; bubbling), bubble count and size, dp/W, bed surface, frequency, cost.
   particles.mp4            with --animation: every snapshot a frame, 10 per second
                            (particles.gif when ffmpeg is not installed)
 
@@ -61,6 +65,7 @@ from .bubbles import BUBBLE_THRESHOLD, bubble_statistics
 from .common import PROG, InputError
 from .load import load_case
 from .spectrum import pressure_spectrum, spectrum_summary
+from .verdict import verdict
 
 OPTIONS = {"--snapshots": ("nsnap", int, "a positive integer"),
            "--from": ("t_from", float, "a time"),
@@ -135,10 +140,11 @@ def analyse(data, opt, notes):
     return {"pressureSpectrum": spectrum, "bedHeight": heights, "bubbles": bubbles}
 
 
-def write_json(path, results):
+def write_json(path, results, verdict_numbers):
     sp = results["pressureSpectrum"]
     out = {"pressureSpectrum": spectrum_summary(sp) if sp else None,
-           "bedHeight": results["bedHeight"], "bubbles": results["bubbles"]}
+           "bedHeight": results["bedHeight"], "bubbles": results["bubbles"],
+           "verdict": verdict_numbers}
     with open(path, "w") as f:
         json.dump(out, f, indent=1)
         f.write("\n")
@@ -161,10 +167,13 @@ def main(argv):
         return 1
     from .jobs import run_jobs
     out_dir = os.path.join(case, "postProcessing")
-    write_json(os.path.join(out_dir, "plotBed.json"), results)
+    lines, numbers = verdict(data["summary"], results, opt["t_from"])
+    write_json(os.path.join(out_dir, "plotBed.json"), results, numbers)
     print(os.path.join(out_dir, "plotBed.json"), flush=True)
     sp = results["pressureSpectrum"]
     if sp:
         print(f"{PROG}: dominant pressure-drop frequency {sp['dominantFrequency']:.4g} Hz "
               f"(resolution {sp['frequencyResolution']:.3g} Hz)", file=sys.stderr)
-    return run_jobs(case, data, results, opt, out_dir)
+    status = run_jobs(case, data, results, opt, out_dir)
+    print("\n".join(lines), file=sys.stderr, flush=True)
+    return status

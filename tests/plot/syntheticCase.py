@@ -284,7 +284,9 @@ def make_case(root, energy_header=ENERGY_HEADER, skip=()):
     os.makedirs(os.path.join(pp, "particles"))
     case_skeleton(root)
     summary = dict(SUMMARY, nParticles=0, pressureDropMean=990.5, pressureDropStd=120.25,
-                   buoyantWeightPerArea=WEIGHT, simulatedTime=1.0)
+                   buoyantWeightPerArea=WEIGHT, simulatedTime=1.0, superficialVelocity=0.9,
+                   uMf=0.3, pressureDropToWeightRatio=990.5 / WEIGHT, bedMassCentre=0.07,
+                   wallSecondsPerSimulatedSecond=190.0, statisticsStartTime=0.0)
     for k in skip:
         summary.pop(k, None)
     write_particles(pp, summary, rng, skip)

@@ -11,7 +11,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.dont_write_bytecode = True
 sys.path.insert(0, os.path.join(HERE, "..", "..", "bin"))
 
-from plotting import bedHeight, bubbles, spectrum   # noqa: E402
+from plotting import bedHeight, bubbles, spectrum, verdict   # noqa: E402
 
 NX, NY = 40, 80
 CELL = 0.0025                          # m, square cells of the 0.1 x 0.2 m grid below
@@ -158,6 +158,39 @@ class BedHeightTest(unittest.TestCase):
         b = bed(60, 0.4)
         b[60] = 0.89
         self.assertAlmostEqual(bedHeight.bed_surface(GRID, b.ravel()), 61 * CELL, delta=1e-12)
+
+
+class RegimeTest(unittest.TestCase):
+    """The verdict's regime on hand-made bubble series of the 10-cm-wide grid: the
+    thresholds are SLUG_WIDTH_FRACTION (2/3 of the width) and SLUG_TIME_SHARE (1/4)."""
+    S = dict(GRID, superficialVelocity=0.9, uMf=0.3)
+    WIDTH = NX * CELL
+
+    def series(self, diameters):
+        """One write time per entry: the bubbles of those diameters (None: no bubble)."""
+        return {"perTime": [{"time": 2 + 0.025 * k, "count": 0 if d is None else len(d),
+                             "bubbles": [] if d is None else [{"diameter": x} for x in d]}
+                            for k, d in enumerate(diameters)]}
+
+    def test_regimes(self):
+        small, slug = 0.2 * self.WIDTH, 0.7 * self.WIDTH
+        # below u_mf: a fixed bed, whatever the fields show
+        self.assertEqual(verdict.regime(dict(self.S, superficialVelocity=0.2), self.series([[small]]))[0],
+                         "fixed bed")
+        self.assertEqual(verdict.regime(self.S, self.series([None, None]))[0], "no bubbles")
+        # small bubbles, one slug in 5 write times (20% < 25%): bubbling
+        self.assertEqual(verdict.regime(self.S, self.series([[small], [small, slug], [small], None,
+                                                             [small]]))[0], "bubbling")
+        # a slug at 2 of 5 write times (40%): slugging; the slug limit is 2/3 of the width
+        self.assertEqual(verdict.regime(self.S, self.series([[slug], [small], [slug], None,
+                                                             [small]]))[0], "slugging")
+        just_below = 0.66 * self.WIDTH
+        self.assertEqual(verdict.regime(self.S, self.series([[just_below]] * 4))[0], "bubbling")
+        # --from leaves out the write times before it: slugs at 3 of 10 (30%), all before
+        # 2.075 s
+        st = self.series([[slug]] * 3 + [[small]] * 7)
+        self.assertEqual(verdict.regime(self.S, st)[0], "slugging")
+        self.assertEqual(verdict.regime(self.S, st, t_from=2.075)[0], "bubbling")
 
 
 if __name__ == "__main__":

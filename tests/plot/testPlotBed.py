@@ -47,6 +47,16 @@ class PlotBedTest(unittest.TestCase):
         with open(os.path.join(cls.case, "postProcessing", "plotBed.json")) as f:
             cls.numbers = json.load(f)
 
+    def test_verdict(self):
+        # one bubble rising at every write time, none as wide as 2/3 of the column, at
+        # u = 3 u_mf: bubbling; the verdict carries the summary's dp/W and cost as given
+        v = self.numbers["verdict"]
+        self.assertEqual(v["regime"], "bubbling")
+        self.assertEqual(v["meanBubbleCount"], 1.0)
+        self.assertAlmostEqual(v["pressureDropToWeightRatio"], 990.5 / sc.WEIGHT, delta=1e-12)
+        self.assertIn("Verdict: bubbling (u = 3 u_mf", self.result.stderr)
+        self.assertIn("cost 190 wall s per simulated s", self.result.stderr)
+
     @classmethod
     def tearDownClass(cls):
         cls.tmp.cleanup()

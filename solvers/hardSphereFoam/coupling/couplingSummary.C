@@ -80,6 +80,7 @@ void dpmCouplingOf<D>::writeSummary(const std::string& stopped) const
         s.add(std::string("domainMax") + axis[d], grid.hi[d]);
     }
     if (outletAxis_ >= 0) s.add("maxParticlesAtOutlet", maxAtOutlet_);
+    s.add("statisticsStartTime", coupling_.statisticsStartTime);
     diagnostics_->addTo(s);
     s.write(mesh_.time().globalPath()/"postProcessing"/"summary.json");
     writeVoidFractionProfile();

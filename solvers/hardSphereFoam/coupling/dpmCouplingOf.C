@@ -123,13 +123,14 @@ void dpmCouplingOf<D>::evolve(const gasFields& f)
     stepParticles();
     checkParticleSpeed();
     bed_.sample(f.p);
-    if (forces_.update(rowDue_, bed_.pressureDrop()) && coupling_.statisticsStartTime > 0)
-    {
-        bed_.measure("at statisticsStartTime");     // the settled bed
-    }
+    const bool statisticsStart = forces_.update(rowDue_, bed_.pressureDrop());
     diagnostics_->sample(&voidFraction_.eps());
+    fields_.afterStep(voidFraction_.eps());
     if (forces_.statisticsStarted() && rowDue_) fields_.accumulate(voidFraction_.eps(), f.U, f.p);
     if (mesh_.time().writeTime()) prepareWrite();
+    // the settled bed; last, since it recomputes the void fraction from the moved particles
+    // (everything above samples the step's own, the gas's alpha)
+    if (statisticsStart && coupling_.statisticsStartTime > 0) bed_.measure("at statisticsStartTime");
 }
 
 

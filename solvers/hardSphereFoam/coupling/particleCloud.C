@@ -24,6 +24,9 @@ void particleCloud<D>::write() const
     const auto& part = phase_.sim().particles();
     const double t = phase_.sim().time();
     const label n = label(part.size());
+    // origId counts the particles made since the process started; each write makes the
+    // cloud anew, so count from 0 (origId = storage index, the same after a restart)
+    particle::particleCount_ = 0;
     passiveParticleCloud cloud(mesh, name_, IDLList<passiveParticle>());
     vectorField U(n, Zero), omega(n, Zero);
     scalarField d(n), rho(n);

@@ -1,10 +1,43 @@
 // Writing the particles' cell fields and accumulating the time averages of gas and particle fields.
 #include "particleFields.H"
 
+#include "couplingError.H"
+#include "OStringStream.H"
+
+#include <regex>
 #include "dpm/diagnostics/flowStructure.hpp"
 
 namespace Foam
 {
+
+namespace
+{
+
+//- The function objects of system/controlDict (its `functions` sub-dictionaries).
+std::vector<const dictionary*> functionObjects(const Time& t)
+{
+    std::vector<const dictionary*> fos;
+    const dictionary* fns = t.controlDict().subDictPtr("functions");
+    if (fns) for (const entry& e : *fns) if (e.isDict()) fos.push_back(&e.dict());
+    return fos;
+}
+
+//- The fields a fieldAverage function object averages: each name of its `fields` list
+//  followed by its item dictionary ("alpha { mean on; }").
+wordList averagedFields(const dictionary& fo)
+{
+    wordList names;
+    if (fo.getOrDefault<word>("type", "") != "fieldAverage" || !fo.found("fields")) return names;
+    OStringStream os;
+    os << fo.lookupEntry("fields", keyType::LITERAL);
+    const std::string text = os.str();
+    const std::regex item("([A-Za-z_][A-Za-z0-9_.:]*)\\s*\\{");
+    for (auto m = std::sregex_iterator(text.begin(), text.end(), item); m != std::sregex_iterator(); ++m)
+        names.append(word((*m)[1].str()));
+    return names;
+}
+
+} // End anonymous namespace
 
 template<int D>
 std::vector<typename particleFields<D>::quantity> particleFields<D>::averaged()
@@ -37,6 +70,18 @@ particleFields<D>::particleFields(particlePhase<D>& phase, bool particleFields, 
     {
         return IOobject(name, mesh.time().timeName(), mesh, IOobject::NO_READ, IOobject::AUTO_WRITE);
     };
+    // a fieldAverage of the same field would write the same <name>Mean, and one would
+    // silently overwrite the other
+    for (const dictionary* fo : functionObjects(mesh.time()))
+        for (const word& f : averagedFields(*fo))
+            for (const quantity& q : averaged())
+                if (timeAverages && f == q.name)
+                    couplingFatal("the fieldAverage function object " + fo->dictName() + " in system/controlDict"
+                                  " averages " + f + " into " + f + "Mean, which diagnostics.timeAverages in"
+                                  " constant/dpmProperties writes too: switch timeAverages off (fieldAverage"
+                                  " averages every step) or leave " + f + " out of the function object");
+    // function objects (fieldAverage, probes, ...) read Theta, Us and solidsFraction at every step
+    everyStep_ = particleFields && !functionObjects(mesh.time()).empty();
     if (timeAverages)
     {
         averages_ = std::make_unique<dpm::CellAverages>();
@@ -80,25 +125,37 @@ void particleFields<D>::accumulate(const std::vector<double>& eps, const volVect
 
 
 template<int D>
+void particleFields<D>::afterStep(const std::vector<double>& eps)
+{
+    if (everyStep_) updateParticleFields(eps);
+}
+
+
+template<int D>
+void particleFields<D>::updateParticleFields(const std::vector<double>& eps)
+{
+    if (!theta_) return;
+    const dpm::CellMotion<D> cm = dpm::cellMotion(phase_.grid(), phase_.sim().particles());
+    scalarField& th = theta_->primitiveFieldRef();
+    scalarField& fs = solidsFraction_->primitiveFieldRef();
+    vectorField& us = Us_->primitiveFieldRef();
+    forAll(th, c)
+    {
+        th[c] = cm.theta[c];
+        fs[c] = 1.0 - eps[c];
+        us[c] = Zero;
+        for (int d = 0; d < D; ++d) us[c][d] = cm.meanVelocity[d][c];
+    }
+    theta_->correctBoundaryConditions();
+    solidsFraction_->correctBoundaryConditions();
+    Us_->correctBoundaryConditions();
+}
+
+
+template<int D>
 void particleFields<D>::update(const std::vector<double>& eps)
 {
-    if (theta_)
-    {
-        const dpm::CellMotion<D> cm = dpm::cellMotion(phase_.grid(), phase_.sim().particles());
-        scalarField& th = theta_->primitiveFieldRef();
-        scalarField& fs = solidsFraction_->primitiveFieldRef();
-        vectorField& us = Us_->primitiveFieldRef();
-        forAll(th, c)
-        {
-            th[c] = cm.theta[c];
-            fs[c] = 1.0 - eps[c];
-            us[c] = Zero;
-            for (int d = 0; d < D; ++d) us[c][d] = cm.meanVelocity[d][c];
-        }
-        theta_->correctBoundaryConditions();
-        solidsFraction_->correctBoundaryConditions();
-        Us_->correctBoundaryConditions();
-    }
+    if (!everyStep_) updateParticleFields(eps);
     if (!averages_ || averages_->samples() == 0) return;
     std::size_t ks = 0, kv = 0;
     for (const quantity& q : averaged())

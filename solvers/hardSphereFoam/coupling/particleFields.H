@@ -23,6 +23,9 @@ public:
 
     //- One sample of every averaged quantity (the caller decides when).
     void accumulate(const std::vector<double>& eps, const volVectorField& U, const volScalarField& p);
+    //- After every particle step: Theta, Us, solidsFraction when function objects may read
+    //  them (any in system/controlDict); otherwise they are made at write times only.
+    void afterStep(const std::vector<double>& eps);
     //- Theta (eqs. 2.52-2.54), Us, solidsFraction and the means for the coming write.
     void update(const std::vector<double>& eps);
     void save(dpm::StateSink& w) const;
@@ -34,8 +37,10 @@ private:
     static std::vector<quantity> averaged();
     //- Names of the stored averages: scalars as named, vectors per component (Ux, Uy ...).
     static std::vector<std::string> averageNames();
+    void updateParticleFields(const std::vector<double>& eps);
 
     particlePhase<D>& phase_;
+    bool everyStep_ = false;
     std::unique_ptr<volScalarField> theta_, solidsFraction_;
     std::unique_ptr<volVectorField> Us_;
     std::unique_ptr<dpm::CellAverages> averages_;

@@ -10,9 +10,10 @@
 # - the same rows in every postProcessing/*.dat series (the time column to 1e-12 s).
 # Both runs use the tutorial's own Allrun (./Allrun <endTime>) on copies of the case; the
 # restart is hardSphereFoam with startFrom latestTime set by foamDictionary on the copy.
-# Usage: restartIdentity.sh [statisticsStartTime]: with one, both copies start their
-# statistics (pressure drop, force balance, Table A1's window) there, e.g. 0.003: after
-# the restart, whose state then holds statistics not yet started.
+# Usage: restartIdentity.sh [statisticsStartTime]: both copies start their statistics
+# (pressure drop, force balance, Table A1's window, the fieldAverage means) there (0 when
+# not given), e.g. 0.003: after the restart, whose state then holds statistics not yet
+# started.
 set -uo pipefail
 repo="$(cd "$(dirname "$0")/../../.." && pwd)"
 work="$(mktemp -d)"
@@ -28,10 +29,12 @@ for run in straight restarted; do
     cp -r "$repo/tutorials/bubblingBed" "$work/$run"
     (cd "$work/$run" && ./Allclean) > /dev/null 2>&1 || exit 1
     foamDictionary -entry writeInterval -set 0.002 "$work/$run/system/controlDict" > /dev/null || exit 1
-    if [ -n "${1:-}" ]; then
-        foamDictionary -entry coupling/statisticsStartTime -set "$1" "$work/$run/constant/dpmProperties" \
-            > /dev/null || exit 1
-    fi
+    # the statistics (the tutorial's start at 2 s) from the start, or from the time given,
+    # OpenFOAM's fieldAverage of the tutorial's controlDict with them
+    foamDictionary -entry coupling/statisticsStartTime -set "${1:-0}" "$work/$run/constant/dpmProperties" \
+        > /dev/null || exit 1
+    foamDictionary -entry functions/average/timeStart -set "${1:-0}" "$work/$run/system/controlDict" \
+        > /dev/null || exit 1
 done
 allrun "$work/straight" 0.004
 allrun "$work/restarted" 0.002
@@ -106,7 +109,13 @@ for name in sorted(sa.keys() & sb.keys()):
 particles = max((len(v) for k, v in sa.items() if k.endswith(".id")), default=0)
 
 # -- the time folder's files (fields), byte for byte
-files = 0
+def field_numbers(path):
+    """Every number of an ASCII volField's internalField, in order."""
+    body = open(path).read().split("internalField", 1)[1].split("boundaryField")[0]
+    body = body[body.index("(") + 1:] if "(" in body else body.split("uniform", 1)[1]
+    return np.array([float(v) for v in body.replace("(", " ").replace(")", " ").replace(";", " ").split()])
+
+files = averaged = 0
 for root, _, names in os.walk(f"{a}/{t}"):
     for n in names:
         rel = os.path.relpath(os.path.join(root, n), f"{a}/{t}")
@@ -125,6 +134,16 @@ for root, _, names in os.walk(f"{a}/{t}"):
                 for x, y in zip(la, lb))
             if not same:
                 bad.append(f"{t}/{rel}")
+        elif re.search(r"(Mean|Prime2Mean)$", rel) and rel.count("/") == 0:
+            # OpenFOAM's fieldAverage continues from its written means and averaging time,
+            # not bit for bit: to rounding of the field's largest value (measured 3e-16)
+            # (a variance, <x^2> - <x>^2, to rounding of the square of its mean)
+            fa, fb = field_numbers(f"{a}/{t}/{rel}"), field_numbers(other)
+            mean = field_numbers(f"{a}/{t}/{rel.replace('Prime2Mean', 'Mean')}")
+            scale = max(np.abs(mean).max(initial=0)**(2 if "Prime2" in rel else 1), 1e-300)
+            if fa.shape != fb.shape or np.abs(fa - fb).max(initial=0) > 1e-13*scale:
+                bad.append(f"{t}/{rel} (fieldAverage beyond rounding)")
+            averaged += 1
         elif not filecmp.cmp(f"{a}/{t}/{rel}", other, shallow=False):
             bad.append(f"{t}/{rel}")
 
@@ -140,7 +159,7 @@ for name in series:
         bad.append(f"postProcessing/{name}")
 
 print(f"particles: {particles}; state entries compared: {compared} (bookkeeping and timings "
-      f"not compared: {', '.join(ignored)}); time-folder files: {files}; series: {len(series)} "
+      f"not compared: {', '.join(ignored)}); time-folder files: {files} ({averaged} fieldAverage means to rounding); series: {len(series)} "
       f"({rows} rows)")
 print(f"differing: {bad}")
 # a comparison of nothing proves nothing: the state holds the particles, the time folder the

@@ -377,6 +377,12 @@ set_tests_properties(plotBedScript PROPERTIES LABELS unit)
 # plotBed's analyses against known answers: spectrum, bubbles, bed height.
 add_test(NAME plotBedAnalysis COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot/testBedAnalysis.py)
 set_tests_properties(plotBedAnalysis PROPERTIES LABELS unit)
+# ParaView's pvpython reads the tutorial's fields and particles (OpenFOAM reader, the three
+# XDMF readers) at every write time and renders a picture that is not blank (label
+# paraview; skipped without pvpython: ./Alltest -L paraview installs it).
+add_test(NAME paraview.bubblingBed COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paraview/paraviewCheck.sh)
+set_tests_properties(paraview.bubblingBed PROPERTIES LABELS paraview SKIP_RETURN_CODE 77 TIMEOUT 600
+                     ENVIRONMENT OMP_NUM_THREADS=1)
 # OpenFOAM's fieldAverage of alpha, p, U, solidsFraction, Theta, Us gives the project's own
 # timeAverages to rounding (1e-12; measured 4e-15) over the same steps, and both on for one
 # field is refused (tests/cases/fieldAverage.sh).

@@ -8,8 +8,9 @@ Does what docs/user/running.md's ParaView steps say, in the same order:
 2. at every write time (0 left out: no particles are written there) checks the gas mesh
    (the summary's cell count, alpha within [0, 1]) and the particles (the summary's
    nParticles points, every lagrangian array there, d equal to the tutorial's diameter);
-3. colours the gas by alpha, shows the particles as spheres (Glyph, Scale Array d, Scale
-   Factor 1), renders the last time to <png>;
+3. slices the gas at the slab's mid-plane (Slice, Z Normal, through the particles'
+   centres), colours it by alpha, shows the particles as spheres (Glyph, Scale Array d,
+   Scale Factor 1), renders the last time to <png>;
 4. opens postProcessing/particles/particles.xdmf with ParaView's three XDMF readers and
    checks each sees nParticles points at the last snapshot.
 Prints what it measured; exit status 1 on the first failure (with the reason)."""
@@ -19,7 +20,7 @@ import sys
 
 from paraview import servermanager as sm
 from paraview.simple import (XDMFReader, Xdmf3ReaderS, Xdmf3ReaderT, OpenFOAMReader, ExtractBlock,
-                             Glyph, GetActiveViewOrCreate, Show, ColorBy, ResetCamera, Render,
+                             Glyph, Slice, GetActiveViewOrCreate, Show, ColorBy, ResetCamera, Render,
                              SaveScreenshot, MergeBlocks)
 
 
@@ -70,6 +71,7 @@ for t in times:
     missing = [a for a in ("d", "U", "omega", "id", "rho") if pd.GetArray(a) is None]
     if missing:
         fail(f"t = {t}: particle arrays missing: {missing}")
+    z_mid = parts[0].GetPoint(0)[2]
     print(f"t = {t:g}: {n_cells} cells, alpha in [{alpha.GetRange()[0]:.3f}, {alpha.GetRange()[1]:.3f}], "
           f"{parts[0].GetNumberOfPoints()} particles with d in {pd.GetArray('d').GetRange()}")
 
@@ -77,7 +79,13 @@ for t in times:
 view = GetActiveViewOrCreate("RenderView")
 view.ViewSize = [400, 800]
 view.ViewTime = times[-1]
-gas = ExtractBlock(Input=reader, Selectors=["/Root/internalMesh"])
+# 2-D: the gas as a slice through the slab's mid-plane, where the particles' centres lie
+# (the slab's front face would hide them)
+mesh = ExtractBlock(Input=reader, Selectors=["/Root/internalMesh"])
+gas = Slice(Input=mesh)
+gas.SliceType = "Plane"
+gas.SliceType.Origin = [0, 0, z_mid]
+gas.SliceType.Normal = [0, 0, 1]
 display = Show(gas, view)
 ColorBy(display, ("CELLS", "alpha"))
 cloud = MergeBlocks(Input=ExtractBlock(Input=reader, Selectors=["/Root/lagrangian"]))
@@ -92,7 +100,7 @@ print(f"rendered t = {times[-1]:g} to {png}")
 # the HDF5 series with each of ParaView's XDMF readers
 xdmf = os.path.join(case, "postProcessing", "particles", "particles.xdmf")
 for make in (XDMFReader, Xdmf3ReaderS, Xdmf3ReaderT):
-    r = make(FileNames=[xdmf]) if make is not XDMFReader else make(FileNames=[xdmf])
+    r = make(FileNames=[xdmf]) if make is XDMFReader else make(FileName=[xdmf])
     last = r.TimestepValues[-1] if r.TimestepValues else 0
     r.UpdatePipeline(last)
     d = sm.Fetch(r)

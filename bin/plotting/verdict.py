@@ -14,6 +14,15 @@ def _window(series, t_from):
     return [p for p in series if t_from is None or p["time"] >= t_from - 1e-12]
 
 
+# The dominant frequency counts when it lies at least this many spectrum bins above zero.
+MIN_FREQUENCY_BINS = 4
+
+
+def resolved(sp):
+    """Whether the spectrum resolves its dominant frequency (MIN_FREQUENCY_BINS bins)."""
+    return bool(sp) and sp["dominantFrequency"] >= MIN_FREQUENCY_BINS * sp["frequencyResolution"]
+
+
 def regime(s, bubbles, t_from=None):
     """(name, reason): 'fixed bed' below u_mf, 'no bubbles' above it without any bubble,
     'slugging' when slugs (bubbles of 2/3 of the width) are there in a quarter of the write
@@ -48,7 +57,8 @@ def verdict(s, results, t_from=None):
                "pressureDropStdToMean": (s["pressureDropStd"] / s["pressureDropMean"]
                                          if s.get("pressureDropMean") else None),
                "bedMassCentre": s.get("bedMassCentre"),
-               "dominantFrequency": sp["dominantFrequency"] if sp else None,
+               "dominantFrequency": sp["dominantFrequency"] if resolved(sp) else None,
+               "frequencyResolution": sp["frequencyResolution"] if sp else None,
                "wallSecondsPerSimulatedSecond": s.get("wallSecondsPerSimulatedSecond")}
     return _lines(numbers, s, t_from), numbers
 
@@ -68,6 +78,10 @@ def _lines(n, s, t_from):
                      f"solids mass centre {100 * n['bedMassCentre']:.3g} cm")
     if n["dominantFrequency"] is not None:
         lines.append(f"  dominant pressure-drop frequency {n['dominantFrequency']:.3g} Hz")
+    elif n["frequencyResolution"] is not None:
+        lines.append(f"  dominant pressure-drop frequency not resolved: the spectrum's bins are "
+                     f"{n['frequencyResolution']:.3g} Hz wide over this window (a bubbling bed's "
+                     "1-5 Hz needs several seconds)")
     if n["wallSecondsPerSimulatedSecond"] is not None:
         lines.append(f"  cost {n['wallSecondsPerSimulatedSecond']:.4g} wall s per simulated s")
     return lines

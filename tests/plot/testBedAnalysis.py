@@ -193,5 +193,15 @@ class RegimeTest(unittest.TestCase):
         self.assertEqual(verdict.regime(self.S, st, t_from=2.075)[0], "bubbling")
 
 
+class FrequencyVerdictTest(unittest.TestCase):
+    def test_resolution(self):
+        # 15.6 Hz with 7.8-Hz bins (0.5 s of a 1-kHz series, 128-sample segments): 2 bins,
+        # not resolved; 2.7 Hz with 0.244-Hz bins: 11 bins, resolved; 4 bins is the limit
+        self.assertFalse(verdict.resolved({"dominantFrequency": 15.6, "frequencyResolution": 7.8}))
+        self.assertTrue(verdict.resolved({"dominantFrequency": 2.7, "frequencyResolution": 0.244}))
+        self.assertTrue(verdict.resolved({"dominantFrequency": 4.0, "frequencyResolution": 1.0}))
+        self.assertFalse(verdict.resolved(None))
+
+
 if __name__ == "__main__":
     unittest.main(verbosity=2)

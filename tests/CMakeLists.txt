@@ -383,6 +383,10 @@ set_tests_properties(plotBedAnalysis PROPERTIES LABELS unit)
 add_test(NAME paraview.bubblingBed COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paraview/paraviewCheck.sh)
 set_tests_properties(paraview.bubblingBed PROPERTIES LABELS paraview SKIP_RETURN_CODE 77 TIMEOUT 600
                      ENVIRONMENT OMP_NUM_THREADS=1)
+# The inlet as OpenFOAM's interstitialInletVelocity in 0/U gives the run of the inlet in
+# dpmProperties byte for byte; both at once are refused (tests/cases/interstitialInlet.sh).
+add_test(NAME hardSphereFoam.interstitialInlet COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/interstitialInlet.sh)
+set_tests_properties(hardSphereFoam.interstitialInlet PROPERTIES LABELS case ENVIRONMENT OMP_NUM_THREADS=1)
 # OpenFOAM's fieldAverage of alpha, p, U, solidsFraction, Theta, Us gives the project's own
 # timeAverages to rounding (1e-12; measured 4e-15) over the same steps, and both on for one
 # field is refused (tests/cases/fieldAverage.sh).

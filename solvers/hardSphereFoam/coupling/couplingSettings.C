@@ -5,6 +5,10 @@
 #include "Switch.H"
 #include "emptyPolyPatch.H"
 #include "wallPolyPatch.H"
+#include "volFields.H"
+#include "IStringStream.H"
+#include "OStringStream.H"
+#include "Constant.H"
 
 #include "dpm/core/error.hpp"
 
@@ -42,20 +46,56 @@ label flowPatch(const fvMesh& mesh, const dictionary& dict, const char* what)
     return id;
 }
 
+//- The superficial velocity of an inflow patch whose 0/U condition is OpenFOAM's
+//  interstitialInletVelocity (U = inletVelocity/alpha, as DPMFoam's cases give it): the
+//  inletVelocity into the domain; a negative value when the patch has another condition.
+//  Its entries are read as the condition writes them.
+scalar interstitialInletVelocity(const fvMesh& mesh, label patch, const dictionary& in)
+{
+    const fvPatchVectorField& Ub = mesh.lookupObject<volVectorField>("U").boundaryField()[patch];
+    if (Ub.type() != "interstitialInletVelocity") return -1;
+    OStringStream os;
+    Ub.write(os);
+    IStringStream is(os.str());
+    const dictionary d(is);
+    const word alpha = d.getOrDefault<word>("alpha", "alpha");
+    const vectorField v("inletVelocity", d, Ub.size());
+    const vectorField n(mesh.boundary()[patch].nf());
+    const scalarField un(-(v & n));
+    const scalar u = average(un);
+    const scalar tangential = Ub.size() ? max(mag(v + un*n)) : 0;
+    if (alpha != "alpha" || max(mag(un - u)) > 1e-12*mag(u) || tangential > 1e-12*mag(u) || !(u >= 0))
+    {
+        FatalIOErrorInFunction(in)
+            << "0/U's interstitialInletVelocity on patch " << mesh.boundary()[patch].name()
+            << " must blow one velocity normal into the domain through the field alpha (found alpha "
+            << alpha << ", normal velocity " << min(un) << " to " << max(un) << " m/s, tangential up to "
+            << tangential << " m/s): give a uniform normal inletVelocity, or the velocity in " << in.name()
+            << exit(FatalIOError);
+    }
+    return u;
+}
+
+
 inflowSettings readInflow(const dictionary& in, const fvMesh& mesh)
 {
     dpmDictionary::checkKeywords(in, {"patch", "superficialVelocity", "uMfMultiple", "fixedVoidFraction"});
     inflowSettings f;
     f.patch = flowPatch(mesh, in, "an inflow");
-    if (in.found("superficialVelocity") == in.found("uMfMultiple"))
+    const scalar fromU = interstitialInletVelocity(mesh, f.patch, in);
+    f.fromBoundaryCondition = fromU >= 0;
+    if (in.found("superficialVelocity") + in.found("uMfMultiple") + f.fromBoundaryCondition != 1)
     {
         FatalIOErrorInFunction(in)
             << "give either superficialVelocity (m/s) or uMfMultiple (times u_mf) in " << in.name()
+            << ", or the patch's velocity as 0/U's interstitialInletVelocity (" << mesh.boundary()[f.patch].name()
+            << " has " << mesh.lookupObject<volVectorField>("U").boundaryField()[f.patch].type() << "): one of them"
             << exit(FatalIOError);
     }
     f.uMfMultiple = in.found("uMfMultiple");
     const word key = f.uMfMultiple ? "uMfMultiple" : "superficialVelocity";
-    f.superficial.reset(Function1<scalar>::New(key, in).ptr());
+    if (f.fromBoundaryCondition) f.superficial.reset(new Function1Types::Constant<scalar>(key, fromU));
+    else f.superficial.reset(Function1<scalar>::New(key, in).ptr());
     // the inflow must not turn negative over the run (sampled at every DT, up to 10^5 points)
     const Time& time = mesh.time();
     const scalar t0 = time.startTime().value(), t1 = time.endTime().value();

@@ -23,6 +23,8 @@ struct inflowSettings
     std::shared_ptr<Function1<scalar>> superficial;
     bool uMfMultiple = false;
     scalar fixedEps = -1;       //- fixedVoidFraction of the first cell row (-1: none)
+    //- The velocity comes from 0/U's interstitialInletVelocity, which sets the patch itself.
+    bool fromBoundaryCondition = false;
 };
 
 struct couplingSettings

@@ -23,6 +23,13 @@ void inletVelocity::set(const volScalarField& alpha, volVectorField& U) const
     for (std::size_t k = 0; k < coupling_.inflows.size(); ++k)
     {
         const inflowSettings& f = coupling_.inflows[k];
+        if (f.fromBoundaryCondition)
+        {
+            // interstitialInletVelocity sets U = inletVelocity/alpha itself: now, from this
+            // step's alpha, as the patch given in dpmProperties is set
+            U.boundaryFieldRef()[f.patch].updateCoeffs();
+            continue;
+        }
         fvPatchVectorField& Ub = U.boundaryFieldRef()[f.patch];
         const labelUList& cells = mesh_.boundary()[f.patch].faceCells();
         const vectorField n(mesh_.boundary()[f.patch].nf());

@@ -387,6 +387,10 @@ set_tests_properties(paraview.bubblingBed PROPERTIES LABELS paraview SKIP_RETURN
 # dpmProperties byte for byte; both at once are refused (tests/cases/interstitialInlet.sh).
 add_test(NAME hardSphereFoam.interstitialInlet COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/interstitialInlet.sh)
 set_tests_properties(hardSphereFoam.interstitialInlet PROPERTIES LABELS case ENVIRONMENT OMP_NUM_THREADS=1)
+# runTimeModifiable yes: stopAt writeNow written while running ends the run with a restart
+# point; a new deltaT stops it with the reason (tests/cases/runTimeModifiable.sh).
+add_test(NAME hardSphereFoam.runTimeModifiable COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/runTimeModifiable.sh)
+set_tests_properties(hardSphereFoam.runTimeModifiable PROPERTIES LABELS case TIMEOUT 600 ENVIRONMENT OMP_NUM_THREADS=1)
 # OpenFOAM's fieldAverage of alpha, p, U, solidsFraction, Theta, Us gives the project's own
 # timeAverages to rounding (1e-12; measured 4e-15) over the same steps, and both on for one
 # field is refused (tests/cases/fieldAverage.sh).

@@ -278,6 +278,16 @@ case_test(hardSphereFoam.bubblingBedFirstSteps bubblingBed ok --args 0.01
     # 10 ms hold 10 pressure-drop samples (sampleInterval 1 ms), too few for a spectrum
     # (plotBed needs 32 and notes it): no pressureSpectrum.png; plotBed.json still written
     --check "not isfile('postProcessing/pressureSpectrum.png') and isfile('postProcessing/plotBed.json')")
+# The main job's start: the shipped developed bed (developed/2, the tutorial's state at 2 s)
+# continued for 250 steps (to its first write time) through Allrun -developed, then plotBed --from 2. The state loads
+# with this build and is a bubbling bed: bubbles at every write time (the 2-D bed bubbles
+# from about 0.5 s; measured 2.6 on average over 2-2.5 s) and the statistics from 2 s.
+case_test(hardSphereFoam.bubblingBedDeveloped bubblingBed ok --args "-developed 2.025"
+    --run "${CMAKE_CURRENT_SOURCE_DIR}/../bin/plotBed --from 2 ."
+    --log "Restarted the particles from"
+    --check "near(s['simulatedTime'], 0.025, 1e-9) and s['statisticsStartTime'] == 2"
+    --check "(lambda v: v['regime'] in ('bubbling', 'slugging') and v['meanBubbleCount'] >= 1)(plotbed_json()['verdict'])"
+    --check "less(s['maxMomentumExchangeRelativeError'], 1e-12)")
 # The bubbling bed's first 100 steps with particleModel softSphere (kn for a 2% overlap at
 # 1 m/s, 34 sub-steps per DT): the momentum exchange is exact in every step (rounding,
 # measured 1e-14) and the particles' momentum budget closes (measured 3e-13 of the weight):

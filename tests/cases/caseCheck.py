@@ -21,7 +21,7 @@ Names an expression can use:
                       less(x, bound)  x < bound
   and the formulas: ergun_gradient, u_mf_ergun, ideal_gas_density, terminal_velocity,
   enskog_frequency_2d, patch_faces, picture_contrast; the cloud readers
-  cloud_vs_snapshots, vtk_cloud_points, mesh_mid_z; math's names (pi, sqrt, ...).
+  cloud_vs_snapshots, vtk_cloud_points, mesh_mid_z, plotbed_json; math's names (pi, sqrt, ...).
 near, between and less print their operands, so a run shows the measured values and a failure
 says by how much it missed. Exit status: the number of false expressions (0: all true).
 """
@@ -181,6 +181,11 @@ def cloud_vs_snapshots(cloud):
         out["z"].update(round(p[2], 12) for p in pos)
     print(f"    cloud_vs_snapshots: {cloud}: {out}")
     return out
+
+
+def plotbed_json():
+    """postProcessing/plotBed.json, the numbers bin/plotBed wrote (verdict, bubbles, ...)."""
+    return json.load(open("postProcessing/plotBed.json"))
 
 
 def mesh_mid_z():

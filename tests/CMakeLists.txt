@@ -294,6 +294,7 @@ case_test(hardSphereFoam.bubblingBedDeveloped bubblingBed ok --args "-developed 
 # the coupling does not depend on the particle model; the overlaps stay small (measured
 # 0.3% of a diameter) and the energy budget closes to the integrator's error (measured 1e-7).
 case_test(hardSphereFoam.bubblingBedSoftSphereFirstSteps bubblingBed ok --args 0.01
+    --set ${P} coupling/statisticsStartTime 0
     --set ${P} particleModel softSphere
     --set ${P} softSphereCoeffs {}
     --set ${P} softSphereCoeffs/maxOverlap 0.02

@@ -72,7 +72,7 @@ public:
     //  the particle fields and the particle snapshot of this time.
     virtual void prepareWrite() = 0;
 
-    //- After runTime.writeNow(): <time>/uniform/dpmState.h5, written last.
+    //- After runTime.writeNow(): the cloud (lagrangian/), then <time>/uniform/dpmState.h5, last.
     virtual void saveRestartPoint() const = 0;
 
     //- postProcessing/summary.json and voidFractionProfile.dat; `stopped` (e.g. "signal")

@@ -103,7 +103,6 @@ void dpmCouplingOf<D>::prepareWrite()
     fields_.update(voidFraction_.eps());
     try { diagnostics_->writeParticles(); }
     catch (const dpm::Error& e) { couplingFatal(e.what()); }
-    cloud_.write();
 }
 
 
@@ -197,7 +196,7 @@ void dpmCouplingOf<D>::write()
         bed_.writeRow(t);
         momentum_->writeRow(t);
     }
-    if (mesh_.time().writeTime()) saveState();
+    if (mesh_.time().writeTime()) saveRestartPoint();
 }
 
 

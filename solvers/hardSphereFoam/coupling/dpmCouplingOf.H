@@ -37,7 +37,9 @@ public:
     void startOutput() override;
     void write() override;
     void prepareWrite() override;
-    void saveRestartPoint() const override { saveState(); }
+    //- After the gas fields (and OpenFOAM's uniform/time): the cloud, then the state, last
+    //  (a time directory without uniform/time was never written: restartPoint.H)
+    void saveRestartPoint() const override { cloud_.write(); saveState(); }
     void writeSummary(const std::string& stopped) const override;
     bool restarted() const override { return restartTime_ >= 0; }
 

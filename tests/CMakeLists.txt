@@ -414,6 +414,14 @@ set_tests_properties(hardSphereFoam.restartIdentity PROPERTIES LABELS case ENVIR
 # The same with the statistics starting after the restart (0.003 s): a state saved before
 # statisticsStartTime has no force-balance snapshot yet, and the restart stopped on its
 # missing forces (found in issue 9's runs); Table A1's window starts after the restart.
+# writeFormat binary instead of 17 ASCII digits: the same exact restart, from a binary
+# restart point and from an ASCII one continued in binary (compared after foamFormatConvert).
+add_test(NAME hardSphereFoam.restartIdentityBinary
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/restart/restartIdentity.sh 0 binary)
+set_tests_properties(hardSphereFoam.restartIdentityBinary PROPERTIES LABELS case ENVIRONMENT OMP_NUM_THREADS=1)
+add_test(NAME hardSphereFoam.restartIdentityMixed
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/restart/restartIdentity.sh 0 mixed)
+set_tests_properties(hardSphereFoam.restartIdentityMixed PROPERTIES LABELS case ENVIRONMENT OMP_NUM_THREADS=1)
 add_test(NAME hardSphereFoam.restartBeforeStatistics
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/restart/restartIdentity.sh 0.003)
 set_tests_properties(hardSphereFoam.restartBeforeStatistics PROPERTIES LABELS case ENVIRONMENT OMP_NUM_THREADS=1)

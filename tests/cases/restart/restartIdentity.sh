@@ -13,7 +13,9 @@
 # Usage: restartIdentity.sh [statisticsStartTime]: both copies start their statistics
 # (pressure drop, force balance, Table A1's window, the fieldAverage means) there (0 when
 # not given), e.g. 0.003: after the restart, whose state then holds statistics not yet
-# started.
+# started. A second argument, binary or mixed, runs both copies with writeFormat binary, or
+# the straight one binary and the restarted one ASCII up to its restart point and binary
+# after it (an exact restart from either format), compared after foamFormatConvert.
 set -uo pipefail
 repo="$(cd "$(dirname "$0")/../../.." && pwd)"
 work="$(mktemp -d)"
@@ -22,6 +24,11 @@ trap '[ -n "${HSF_KEEP_CASE:-}" ] && { rm -rf "$HSF_KEEP_CASE"; cp -r "$work" "$
 source "$repo/bin/openfoamEnv" || exit 1
 # shellcheck disable=SC1091
 . "${WM_PROJECT_DIR:?}"/bin/tools/RunFunctions    # runApplication (not written for set -u)
+set_format() {  # case ascii|binary: writeFormat of the case's controlDict (and its .orig)
+    for f in "$1/system/controlDict" "$1/system/controlDict.orig"; do
+        [ ! -f "$f" ] || foamDictionary -entry writeFormat -set "$2" "$f" > /dev/null || exit 1
+    done
+}
 allrun() {  # case endTime
     (cd "$1" && ./Allrun "$2") > "$1/log.Allrun" 2>&1 || { tail -30 "$1/log.Allrun"; exit 1; }
 }
@@ -36,8 +43,14 @@ for run in straight restarted; do
     foamDictionary -entry functions/average/timeStart -set "${1:-0}" "$work/$run/system/controlDict" \
         > /dev/null || exit 1
 done
+# the write format: binary for both runs, or mixed: the straight run binary, the restarted
+# one writing its restart point in ASCII and going on in binary
+format="${2:-ascii}"
+[ "$format" = ascii ] || set_format "$work/straight" binary
+[ "$format" != binary ] || set_format "$work/restarted" binary
 allrun "$work/straight" 0.004
 allrun "$work/restarted" 0.002
+[ "$format" != mixed ] || set_format "$work/restarted" binary
 for entry in "endTime 0.004" "startFrom latestTime"; do
     # shellcheck disable=SC2086
     foamDictionary -entry ${entry% *} -set ${entry#* } "$work/restarted/system/controlDict" > /dev/null || exit 1
@@ -47,6 +60,19 @@ done
 grep -q "Restarted the particles from" "$work/restarted/log.hardSphereFoam.restart" \
     || { echo "FAIL: no restart in the log"; tail -20 "$work/restarted/log.hardSphereFoam.restart"; exit 1; }
 
+# binary results compared as ASCII: foamFormatConvert writes each double with 17 digits
+if [ "$format" != ascii ]; then
+    # the straight run wrote binary, the mixed restart point is ASCII (the test is not vacuous)
+    grep -aq "format *binary;" "$work/straight/0.002/p" || { echo "FAIL: the straight run did not write binary"; exit 1; }
+    want=binary; [ "$format" = mixed ] && want=ascii
+    grep -aq "format *$want;" "$work/restarted/0.002/p" || { echo "FAIL: the restart point is not $want"; exit 1; }
+    for run in straight restarted; do
+        set_format "$work/$run" ascii
+        (cd "$work/$run" && foamFormatConvert -time 0.004 > log.foamFormatConvert 2>&1) \
+            || { echo "FAIL: foamFormatConvert in $run"; tail "$work/$run/log.foamFormatConvert"; exit 1; }
+    done
+    echo "write format $format: both runs' 0.004 converted to ASCII for the comparison"
+fi
 /usr/bin/python3 - "$work/straight" "$work/restarted" 0.004 <<'PY'
 import filecmp, os, re, sys
 import h5py, numpy as np

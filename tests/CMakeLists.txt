@@ -226,6 +226,10 @@ case_test(hardSphereFoam.bubblingBedFirstSteps bubblingBed ok --args 0.01
     --set ${P} coupling/statisticsStartTime 0
     --set system/controlDict functions/average/timeStart 0
     --run "${CMAKE_CURRENT_SOURCE_DIR}/../bin/plotBed ."
+    # -postProcess: OpenFOAM's function objects on the written times, with their fields
+    # (nothing else runs: the series keep their rows)
+    --run "hardSphereFoam -postProcess -func 'mag(U)' -latestTime > log.postProcess 2>&1"
+    --check "isfile(args[0] + '/mag(U)') and len(open('postProcessing/bedPressureDrop.dat').readlines()) == 1 + round(float(args[0])/foam('${P}', 'diagnostics/sampleInterval'))"
     # ./Allrun 0.01 stopped there; the particle snapshots at every write time
     --check "near(s['simulatedTime'], float(args[0]), 1e-12) and isfile(args[0] + '/alphaMean')"
     --check "s['particleSnapshots'] == round(s['simulatedTime']/foam('system/controlDict', 'writeInterval'))"

@@ -18,6 +18,7 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
+#include "IOobjectList.H"
 #include "pimpleControl.H"
 #include "wallFvPatch.H"
 #include "fixedFluxPressureFvPatchScalarField.H"
@@ -36,6 +37,13 @@ int main(int argc, char *argv[])
         "CFD-DEM solver: volume-averaged gas coupled to event-driven hard spheres"
     );
     argList::noParallel();
+
+    // -postProcess: the function objects of system/controlDict (or -func) on written times,
+    // with the fields those times hold (postProcessFields.H); no particle step
+    #define NO_CONTROL
+    #define CREATE_FIELDS postProcessFields.H
+    #include "postProcess.H"
+    #undef NO_CONTROL
 
     #include "setRootCaseLists.H"
     // createTime.H, but never from an incomplete time directory (restartPoint.H)

@@ -8,25 +8,17 @@
 #   clash   both on for alpha: refused before the first step, naming the function object,
 #           alphaMean and the keyword
 set -uo pipefail
-repo="$(cd "$(dirname "$0")/../.." && pwd)"
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
 # shellcheck disable=SC1091
-source "$repo/bin/openfoamEnv" || exit 1
-P=constant/dpmProperties
+source "$(dirname "$0")/tutorialCopy.sh"
 fields="alpha p U solidsFraction Theta Us"
 
 # case dir: the tutorial to 0.01 s with statistics from 0.005 s
 prepare() {
-    cp -r "$repo/tutorials/bubblingBed" "$1"
-    (cd "$1" && ./Allclean > /dev/null 2>&1
-     foamDictionary -entry endTime -set 0.01 system/controlDict
-     foamDictionary -entry writeInterval -set 0.01 system/controlDict
-     foamDictionary -entry coupling.statisticsStartTime -set 0.005 $P
+    tutorial_copy "$1" 0.01 0.01
+    (cd "$1" && foamDictionary -entry coupling.statisticsStartTime -set 0.005 $P
      foamDictionary -entry diagnostics.sampleInterval -set 0 $P
      foamDictionary -entry diagnostics.particleOutput -set no $P
-     foamDictionary -entry diagnostics.cloud -set no $P
-     blockMesh) > /dev/null
+     foamDictionary -entry diagnostics.cloud -set no $P) > /dev/null
 }
 # case timeAverages(yes|no): adds the fieldAverage function object of $fields
 withFieldAverage() {

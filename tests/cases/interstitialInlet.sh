@@ -7,19 +7,11 @@
 #            patch before the gas solve), and the same superficialVelocity in the summaries
 #   both     the velocity in dpmProperties and the condition in 0/U: refused, naming both
 set -uo pipefail
-repo="$(cd "$(dirname "$0")/../.." && pwd)"
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
 # shellcheck disable=SC1091
-source "$repo/bin/openfoamEnv" || exit 1
-P=constant/dpmProperties
+source "$(dirname "$0")/tutorialCopy.sh"
 prepare() {  # case inlet-dictionary
-    cp -r "$repo/tutorials/bubblingBed" "$1"
-    (cd "$1" && ./Allclean > /dev/null 2>&1
-     foamDictionary -entry endTime -set 0.005 system/controlDict
-     foamDictionary -entry writeInterval -set 0.005 system/controlDict
-     foamDictionary -entry coupling.inlet -set "$2" $P
-     blockMesh) > /dev/null
+    tutorial_copy "$1" 0.005 0.005
+    foamDictionary -entry coupling.inlet -set "$2" "$1/$P" > /dev/null
 }
 interstitial() {
     foamDictionary -entry boundaryField.inlet -set \

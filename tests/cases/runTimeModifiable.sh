@@ -6,24 +6,18 @@
 #              (the particles step with the deltaT of the start), status non-zero
 # Each run has 180 s to react (OpenFOAM checks controlDict every step).
 set -uo pipefail
-repo="$(cd "$(dirname "$0")/../.." && pwd)"
-work="$(mktemp -d)"
+# shellcheck disable=SC1091
+source "$(dirname "$0")/tutorialCopy.sh"
 pid=
 trap '[ -z "$pid" ] || kill "$pid" 2> /dev/null; rm -rf "$work"' EXIT
-# shellcheck disable=SC1091
-source "$repo/bin/openfoamEnv" || exit 1
 failed=0
 # name entry value: runs a copy to 5 s, changes entry to value once it passed 2 ms, waits
 run() {
     local c="$work/$1"
-    cp -r "$repo/tutorials/bubblingBed" "$c"
-    (cd "$c" && ./Allclean > /dev/null 2>&1
-     foamDictionary -entry endTime -set 5 system/controlDict
-     foamDictionary -entry writeInterval -set 5 system/controlDict
-     blockMesh
-     # OpenFOAM takes a file as modified when its new time stamp lies more than
-     # fileModificationSkew (10 s) after the one it read: the copy's is made older
-     touch -d '-60 seconds' system/controlDict) > /dev/null
+    tutorial_copy "$c" 5 5
+    # OpenFOAM takes a file as modified when its new time stamp lies more than
+    # fileModificationSkew (10 s) after the one it read: the copy's is made older
+    touch -d '-60 seconds' "$c/system/controlDict"
     (cd "$c" && exec hardSphereFoam > log.hardSphereFoam 2>&1) &
     pid=$!
     for _ in $(seq 600); do grep -q "^Time = 0.002$" "$c/log.hardSphereFoam" 2> /dev/null && break; sleep 0.1; done

@@ -12,10 +12,8 @@ if ! command -v pvpython > /dev/null || ! command -v Xvfb > /dev/null; then
     echo "ParaView check skipped: no pvpython/Xvfb (./Alltest -L paraview installs them)"
     exit 77
 fi
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
 # shellcheck disable=SC1091
-source "$repo/bin/openfoamEnv" || exit 1
+source "$repo/tests/cases/tutorialCopy.sh"
 cp -r "$repo/tutorials/bubblingBed" "$work/case"
 cd "$work/case" || exit 1
 ./Allclean > /dev/null 2>&1

@@ -72,7 +72,8 @@ particleFields<D>::particleFields(particlePhase<D>& phase, bool particleFields, 
     };
     // a fieldAverage of the same field would write the same <name>Mean, and one would
     // silently overwrite the other
-    for (const dictionary* fo : functionObjects(mesh.time()))
+    const std::vector<const dictionary*> fos = functionObjects(mesh.time());
+    for (const dictionary* fo : fos)
         for (const word& f : averagedFields(*fo))
             for (const quantity& q : averaged())
                 if (timeAverages && f == q.name)
@@ -81,7 +82,7 @@ particleFields<D>::particleFields(particlePhase<D>& phase, bool particleFields, 
                                   " constant/dpmProperties writes too: switch timeAverages off (fieldAverage"
                                   " averages every step) or leave " + f + " out of the function object");
     // function objects (fieldAverage, probes, ...) read Theta, Us and solidsFraction at every step
-    everyStep_ = particleFields && !functionObjects(mesh.time()).empty();
+    everyStep_ = particleFields && !fos.empty();
     if (timeAverages)
     {
         averages_ = std::make_unique<dpm::CellAverages>();

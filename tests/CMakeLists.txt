@@ -324,7 +324,11 @@ case_test(hardSphereFoam.idealGasExpansion tests/cases/idealGasBed ok
 # exchange exact every step (measured 1.7e-14); the largest overlap below 0.08 d (measured
 # 0.047 d: bed impacts reach 2 m/s, where this kn gives 4%; overlapLimit 0.1 would stop
 # the run). About 40 minutes on one core (947 wall s per simulated second on a loaded machine).
+# The bed as measured then: virtualDepth and air (the tutorial has since taken eq. 2.48 and
+# nitrogen, whose hard bed carries 0.950 of its weight: docs/validation.md, run f).
 long_test(hardSphereFoam.bubblingBedSoftSphereDeveloped 7200 ${CASE} bubblingBed ok --args 2.5
+    --set ${P} coupling/voidFraction2D virtualDepth
+    --set ${GASP} molarMass 28.8e-3
     --set ${P} particleModel softSphere
     --set ${P} softSphereCoeffs {}
     --set ${P} softSphereCoeffs/maxOverlap 0.02

@@ -218,6 +218,18 @@ case_test(hardSphereFoam.gridTooFine tests/cases/fixedBed fail
 case_test(hardSphereFoam.wrongDimension tests/cases/fixedBed fail
     --set ${P} dimension 2
     --log "a 2-D case needs a one-cell-thick")
+# The thesis's way of sampling the gas at a particle (issue 9: particleGasVelocity
+# interstitial, particleVoidFraction cell) keeps the exchange exact: the momentum the gas
+# loses is what the particles gain in every step (rounding, 1e-12; measured 1e-14); the
+# cell form refuses particleGasVelocity interstitial.
+case_test(hardSphereFoam.thesisGasAtParticle bubblingBed ok --args 0.005
+    --set ${P} coupling/particleGasVelocity interstitial
+    --set ${P} coupling/particleVoidFraction cell
+    --check "less(s['maxMomentumExchangeRelativeError'], 1e-12) and near(s['simulatedTime'], 0.005, 1e-12)")
+case_test(hardSphereFoam.interstitialNeedsFaceForm bubblingBed fail --keep-summary
+    --set ${P} coupling/particleGasVelocity interstitial
+    --set system/fvSolution PIMPLE/faceMomentum no
+    --log "particleGasVelocity interstitial .* needs the face form")
 # The bubbling bed's first 100 steps through the tutorial's own Allrun with an end time (as
 # the top-level ./Allrun uses it), then bin/plotBed on the result.
 case_test(hardSphereFoam.bubblingBedFirstSteps bubblingBed ok --args 0.01
@@ -406,6 +418,12 @@ set_tests_properties(paraview.bubblingBed PROPERTIES LABELS paraview SKIP_RETURN
 # dpmProperties byte for byte; both at once are refused (tests/cases/interstitialInlet.sh).
 add_test(NAME hardSphereFoam.interstitialInlet COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/interstitialInlet.sh)
 set_tests_properties(hardSphereFoam.interstitialInlet PROPERTIES LABELS case ENVIRONMENT OMP_NUM_THREADS=1)
+# foamRun (solver <name> in controlDict, OpenFOAM.org's convention) runs the modules as the
+# applications do: the bubbling-bed tutorial's Allrun (foamRun) against hardSphereFoam and the
+# granular gas's against dpmRun, byte for byte but wall-clock entries; unknown and missing
+# module names refused with the valid ones (tests/cases/foamRunIdentity.sh).
+add_test(NAME foamRun.identity COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/foamRunIdentity.sh)
+set_tests_properties(foamRun.identity PROPERTIES LABELS case ENVIRONMENT OMP_NUM_THREADS=1)
 # runTimeModifiable yes: stopAt writeNow written while running ends the run with a restart
 # point; a new deltaT stops it with the reason (tests/cases/runTimeModifiable.sh).
 add_test(NAME hardSphereFoam.runTimeModifiable COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/runTimeModifiable.sh)

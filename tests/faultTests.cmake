@@ -4,9 +4,9 @@
 case_test(dpmRun.missingGravity settlingBed fail --keep-summary --rm constant/g
     --log "cannot find .*constant/g.?: give gravity there")
 case_test(dpmRun.endTimeBeforeStart granularGas fail --keep-summary
-    --set system/controlDict endTime -0.1 --log "endTime -0.1 in system/controlDict is before startTime 0")
+    --set system/controlDict endTime -0.1 --log "endTime -0.1 in system/controlDict is before the start time 0")
 case_test(dpmRun.nothingToDo granularGas ok --keep-summary
-    --set system/controlDict endTime 0 --log "Nothing to do: endTime = startTime = 0")
+    --set system/controlDict endTime 0 --log "Nothing to do: the run starts at its endTime 0")
 case_test(dpmRun.zeroDeltaT granularGas fail --keep-summary
     --set system/controlDict deltaT 0 --log "deltaT 0 in system/controlDict must be > 0")
 case_test(dpmRun.negativeThreads granularGas fail --keep-summary
@@ -67,7 +67,7 @@ case_test(dpmRun.diameterBeyondDouble settlingBed fail --keep-summary
 # dpmRun itself: the Allrun's getApplication, OpenFOAM's foamDictionary, stops first.)
 case_test(dpmRun.controlDictBeyondDouble settlingBed fail --keep-summary
     --edit "s/^endTime .*/endTime 1e400@SEMI@/" system/controlDict
-    --direct dpmRun --log "endTime 1e400 in .*system/controlDict.? \\(line 18\\) is beyond the range of a double")
+    --direct dpmRun --log "endTime 1e400 in .*system/controlDict.? \\(line 19\\) is beyond the range of a double")
 case_test(hardSphereFoam.fieldBeyondDouble bubblingBed fail --keep-summary
     --edit "s/^internalField .*/internalField uniform (0 1e400 0)@SEMI@/" 0/U
     --log "1e400 in .*0/U.? \\(line [0-9]+\\) is beyond the range of a double")

@@ -19,6 +19,12 @@ std::unique_ptr<momentumExchange<D>> momentumExchange<D>::New
 )
 {
     if (faceMomentum) return std::make_unique<faceMomentumExchange<D>>(phase, voidFraction, restartTime);
+    if (phase.coupling().interstitialGasVelocityAtParticle)
+    {
+        couplingFatal("particleGasVelocity interstitial in the coupling dictionary of constant/dpmProperties"
+                      " needs the face form (faceMomentum yes in system/fvSolution's PIMPLE): the cell form's"
+                      " gas velocity at a particle is the interpolated interstitial cell velocity already");
+    }
     return std::make_unique<cellMomentumExchange<D>>(phase, voidFraction, restartTime);
 }
 
@@ -86,8 +92,25 @@ void momentumExchange<D>::particleForces(const gasFields& f, const volVectorFiel
 template<int D>
 void momentumExchange<D>::interpolateAtParticles(const gasFields& f)
 {
-    epsP_.resize(phase_.sim().particles().size());
-    weights_.interpolate(f.alpha.primitiveField().cdata(), epsP_);
+    const auto& p = phase_.sim().particles();
+    epsP_.resize(p.size());
+    if (phase_.coupling().cellVoidFractionAtParticle)
+    {
+        // particleVoidFraction cell: the void fraction of the cell holding the centre
+        const scalarField& alpha = f.alpha.primitiveField();
+        for (std::size_t i = 0; i < p.size(); ++i)
+        {
+            std::array<double, D> x;
+            for (int d = 0; d < D; ++d) x[d] = p.r[d][i];
+            const int cell = phase_.grid().cellOf(x);
+            if (cell < 0) couplingFatal("particle " + std::to_string(i) + " lies outside the mesh");
+            epsP_[i] = alpha[cell];
+        }
+    }
+    else
+    {
+        weights_.interpolate(f.alpha.primitiveField().cdata(), epsP_);
+    }
     if (phase_.gas().idealGas) weights_.interpolate(f.rhoGas.primitiveField().cdata(), rhoP_);
 }
 

@@ -37,16 +37,19 @@ void faceMomentumExchange<D>::setCoefficients(gasFields& f)
     scalarField& kf = f.dragKf.primitiveFieldRef();
     scalarField& kuf = f.dragKUpf.primitiveFieldRef();
     const auto& epsP = this->epsP_;
+    const bool interstitial = this->phase_.coupling().interstitialGasVelocityAtParticle;
+    if (interstitial) toInterstitial(af, faceJ_);
     for (std::size_t i = 0; i < n; ++i)
     {
         double slip2 = 0;
         for (int d = 0; d < D; ++d)
         {
-            const double s = faceWeights_.at(d, i).interpolate(faceJ_[d].data())/epsP[i] - p.v[d][i];
+            const double s = gasVelocityAt(d, i, faceJ_) - p.v[d][i];
             slip2 += s*s;
         }
         this->Kp_[i] = this->particleDragCoefficient(i, std::sqrt(slip2));
         // drag on the gas at face f: w Kp (alphaf u_f/eps_p - v_p.n), u_f = phi_f/|Sf|
+        // (superficial), or w Kp (u_f - v_p.n) (interstitial)
         for (int d = 0; d < D; ++d)
         {
             const auto& st = faceWeights_.at(d, i);
@@ -54,12 +57,31 @@ void faceMomentumExchange<D>::setCoefficients(gasFields& f)
             {
                 const label face = faces_.faceLabel(d, st.cell[k]);
                 const double w = st.weight[k]*this->Kp_[i]/faces_.volume(d, st.cell[k]);
-                kf[face] += w*af[d][st.cell[k]]/epsP[i];
+                kf[face] += interstitial ? w : w*af[d][st.cell[k]]/epsP[i];
                 kuf[face] += w*faces_.sign(d, st.cell[k])*p.v[d][i];
             }
         }
     }
     copyDragToInflowFaces(f.dragKf, f.dragKUpf);
+}
+
+
+template<int D>
+double faceMomentumExchange<D>::gasVelocityAt(int d, std::size_t i, const std::array<std::vector<double>, D>& u) const
+{
+    const double ui = faceWeights_.at(d, i).interpolate(u[d].data());
+    return this->phase_.coupling().interstitialGasVelocityAtParticle ? ui : ui/this->epsP_[i];
+}
+
+
+template<int D>
+void faceMomentumExchange<D>::toInterstitial
+(
+    const std::array<std::vector<double>, D>& alphaf, std::array<std::vector<double>, D>& j
+)
+{
+    for (int d = 0; d < D; ++d)
+        for (std::size_t k = 0; k < j[d].size(); ++k) j[d][k] /= alphaf[d][k];
 }
 
 
@@ -125,15 +147,21 @@ void faceMomentumExchange<D>::setParticleForces(const gasFields& f, const volVec
     auto& drag = this->phase_.dragForce();
     auto& pressure = this->phase_.pressureForce();
     faces_.values(f.alphaPhi, true, true, faceJ_);
+    if (this->phase_.coupling().interstitialGasVelocityAtParticle)
+    {
+        std::array<std::vector<double>, D> af;
+        faces_.values(f.alphaf, false, false, af);
+        toInterstitial(af, faceJ_);
+    }
     faces_.values(surfaceScalarField(fvc::snGrad(f.p)), true, false, faceGrad_);
-    // the particles: superficial face velocity over their void fraction, face pressure gradient
+    // the particles: the gas velocity of particleGasVelocity, face pressure gradient
     for (std::size_t i = 0; i < part.size(); ++i)
     {
         const double Vp = dpm::sphereVolumeOfRadius(part.radius[i]);
         for (int d = 0; d < D; ++d)
         {
             const auto& st = faceWeights_.at(d, i);
-            const double F = this->Kp_[i]*(st.interpolate(faceJ_[d].data())/this->epsP_[i] - part.v[d][i]);
+            const double F = this->Kp_[i]*(gasVelocityAt(d, i, faceJ_) - part.v[d][i]);
             this->particleGain_[d] += F;
             drag.a[d][i] = F*part.invMass[i];
             pressure.a[d][i] = -Vp*st.interpolate(faceGrad_[d].data())*part.invMass[i];

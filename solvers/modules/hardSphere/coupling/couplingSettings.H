@@ -38,6 +38,13 @@ struct couplingSettings
     scalar statisticsStartTime = 0;
     bool frozenParticles = false;
     bool virtualDepthVoidFraction = false;    //- voidFraction2D virtualDepth (else hoomans)
+    //- particleVoidFraction cell: the drag law sees the void fraction of the particle's
+    //  cell (else interpolated from the cell centres by the particle's weights)
+    bool cellVoidFractionAtParticle = false;
+    //- particleGasVelocity interstitial (face form): the gas velocity at a particle is the
+    //  interpolation of the interstitial face velocities (eq. 2.39 on the staggered grid);
+    //  else superficial: the interpolated superficial face velocity over the particle's eps
+    bool interstitialGasVelocityAtParticle = false;
     label outletPatch = -1;
     std::vector<inflowSettings> inflows;      //- the inlet first (if any), then the jets
 

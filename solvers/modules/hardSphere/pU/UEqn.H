@@ -1,6 +1,6 @@
 // Gas momentum, eq. 2.42 divided by the gas density: eps-weighted transport,
 // Newtonian stress (3.44), drag implicit per cell; -eps grad(p) and eps g in pEqn.H.
-fvVectorMatrix UEqn
+tUEqn =
 (
     fvm::ddt(alpha, U) + fvm::div(alphaPhi, U)
   - fvm::Sp(fvc::ddt(alpha) + fvc::div(alphaPhi), U)
@@ -11,12 +11,8 @@ fvVectorMatrix UEqn
   - fvm::Sp(dragK/rho, U)
 );
 
+fvVectorMatrix& UEqn = tUEqn.ref();
 UEqn.relax();
-
-volScalarField rAU(1.0/UEqn.A());
-surfaceScalarField rAUf("rAUf", fvc::interpolate(rAU));
-surfaceScalarField Dp("Dp", alphaf*rAUf/rho);
-surfaceScalarField phiForces("phiForces", alphaf*rAUf*(g & mesh.Sf()));
 
 if (pimple.momentumPredictor())
 {

@@ -120,6 +120,18 @@ inflowSettings readInflow(const dictionary& in, const fvMesh& mesh)
     return f;
 }
 
+//- The word `key` of dict, one of `valid` (deflt when absent); a fatal IO error lists them.
+word oneOf(const dictionary& dict, const word& key, const wordList& valid, const word& deflt)
+{
+    const word value = dict.getOrDefault<word>(key, deflt);
+    if (!valid.found(value))
+    {
+        FatalIOErrorInFunction(dict) << key << ' ' << value << " in " << dict.name() << " must be one of "
+            << valid << exit(FatalIOError);
+    }
+    return value;
+}
+
 } // End anonymous namespace
 
 
@@ -131,7 +143,7 @@ couplingSettings couplingSettings::read(const dictionary& dict, const fvMesh& me
     (
         dict, {"dragModel", c.dragModel + "Coeffs", "inlet", "outlet", "minimumFluidizationVoidFraction",
                "minVoidFraction", "maxVoidFractionForDrag", "frozenParticles", "statisticsStartTime", "jets",
-               "voidFraction2D"}
+               "voidFraction2D", "particleVoidFraction", "particleGasVelocity"}
     );
     const word vf2D = dict.getOrDefault<word>("voidFraction2D", "hoomans");
     if (vf2D != "hoomans" && vf2D != "virtualDepth")
@@ -141,6 +153,10 @@ couplingSettings couplingSettings::read(const dictionary& dict, const fvMesh& me
             << exit(FatalIOError);
     }
     c.virtualDepthVoidFraction = vf2D == "virtualDepth";
+    c.cellVoidFractionAtParticle =
+        oneOf(dict, "particleVoidFraction", {"interpolated", "cell"}, "interpolated") == "cell";
+    c.interstitialGasVelocityAtParticle =
+        oneOf(dict, "particleGasVelocity", {"superficial", "interstitial"}, "superficial") == "interstitial";
     c.statisticsStartTime = inRange(dict, "statisticsStartTime", c.statisticsStartTime, 0, GREAT);
     c.frozenParticles = dict.getOrDefault<Switch>("frozenParticles", false);
     try

@@ -25,6 +25,12 @@ private:
     //- Gas velocity and pressure gradient at the particles from face values, and the
     //  gas's loss from dragKf, dragKUpf on the final face velocities.
     void setParticleForces(const gasFields& f, const volVectorField* gradP) override;
+    //- The gas velocity along d at particle i from face values u: interpolated, over the
+    //  particle's void fraction when u is superficial (particleGasVelocity superficial),
+    //  as it is when u is interstitial (particleGasVelocity interstitial, eq. 2.39)
+    double gasVelocityAt(int d, std::size_t i, const std::array<std::vector<double>, D>& u) const;
+    //- Superficial face velocities j to interstitial ones, j/alphaf, face by face.
+    static void toInterstitial(const std::array<std::vector<double>, D>& alphaf, std::array<std::vector<double>, D>& j);
     //- Interpolated, and where the gas void fraction is particle volume over cell volume
     //  (3-D, or 2-D with voidFraction2D virtualDepth) 1 - sum Vp w / V with the particles'
     //  staggered weights, so that the pressure force the particles get and the one the gas

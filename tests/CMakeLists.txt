@@ -414,7 +414,8 @@ set_tests_properties(plotBedAnalysis PROPERTIES LABELS unit)
 add_test(NAME paraview.bubblingBed COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paraview/paraviewCheck.sh)
 set_tests_properties(paraview.bubblingBed PROPERTIES LABELS paraview SKIP_RETURN_CODE 77 TIMEOUT 600
                      ENVIRONMENT OMP_NUM_THREADS=1)
-# The inlet as OpenFOAM's interstitialInletVelocity in 0/U gives the run of the inlet in
+# The inlet as OpenFOAM's interstitialInletVelocity in 0/U, and as the project's
+# superficialInletVelocity with a u_mf ramp (Function1 of time), gives the run of the inlet in
 # dpmProperties byte for byte; both at once are refused (tests/cases/interstitialInlet.sh).
 add_test(NAME hardSphereFoam.interstitialInlet COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/interstitialInlet.sh)
 set_tests_properties(hardSphereFoam.interstitialInlet PROPERTIES LABELS case ENVIRONMENT OMP_NUM_THREADS=1)

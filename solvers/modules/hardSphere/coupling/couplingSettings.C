@@ -1,5 +1,6 @@
 // Reading the coupling sub-dictionary: drag law, void-fraction limits, inlet, jets, outlet, statistics.
 #include "couplingSettings.H"
+#include "superficialInletVelocityFvPatchVectorField.H"
 #include "dpmDictionary.H"
 #include "meshGrid.H"
 #include "Switch.H"
@@ -82,19 +83,25 @@ inflowSettings readInflow(const dictionary& in, const fvMesh& mesh)
     dpmDictionary::checkKeywords(in, {"patch", "superficialVelocity", "uMfMultiple", "fixedVoidFraction"});
     inflowSettings f;
     f.patch = flowPatch(mesh, in, "an inflow");
+    const fvPatchVectorField& Ub = mesh.lookupObject<volVectorField>("U").boundaryField()[f.patch];
+    const auto* given = isA<superficialInletVelocityFvPatchVectorField>(Ub)
+        ? &refCast<const superficialInletVelocityFvPatchVectorField>(Ub) : nullptr;
     const scalar fromU = interstitialInletVelocity(mesh, f.patch, in);
-    f.fromBoundaryCondition = fromU >= 0;
-    if (in.found("superficialVelocity") + in.found("uMfMultiple") + f.fromBoundaryCondition != 1)
+    f.fromBoundaryCondition = fromU >= 0 || given;
+    if (in.found("superficialVelocity") + in.found("uMfMultiple") + f.fromBoundaryCondition != 1
+     || (given && in.found("fixedVoidFraction")))
     {
         FatalIOErrorInFunction(in)
             << "give either superficialVelocity (m/s) or uMfMultiple (times u_mf) in " << in.name()
-            << ", or the patch's velocity as 0/U's interstitialInletVelocity (" << mesh.boundary()[f.patch].name()
-            << " has " << mesh.lookupObject<volVectorField>("U").boundaryField()[f.patch].type() << "): one of them"
+            << ", or the patch's velocity in 0/U as interstitialInletVelocity or superficialInletVelocity ("
+            << mesh.boundary()[f.patch].name() << " has " << Ub.type() << "): one of them"
+            << (given && in.found("fixedVoidFraction") ? " (fixedVoidFraction then in 0/U too)" : "")
             << exit(FatalIOError);
     }
-    f.uMfMultiple = in.found("uMfMultiple");
+    f.uMfMultiple = given ? given->uMfMultiple() : in.found("uMfMultiple");
     const word key = f.uMfMultiple ? "uMfMultiple" : "superficialVelocity";
-    if (f.fromBoundaryCondition) f.superficial.reset(new Function1Types::Constant<scalar>(key, fromU));
+    if (given) f.superficial.reset(given->function().clone().ptr());
+    else if (f.fromBoundaryCondition) f.superficial.reset(new Function1Types::Constant<scalar>(key, fromU));
     else f.superficial.reset(Function1<scalar>::New(key, in).ptr());
     // the inflow must not turn negative over the run (sampled at every DT, up to 10^5 points)
     const Time& time = mesh.time();
@@ -111,7 +118,7 @@ inflowSettings readInflow(const dictionary& in, const fvMesh& mesh)
                 << exit(FatalIOError);
         }
     }
-    f.fixedEps = in.getOrDefault<scalar>("fixedVoidFraction", -1);
+    f.fixedEps = given ? given->fixedVoidFraction() : in.getOrDefault<scalar>("fixedVoidFraction", -1);
     if (f.fixedEps > 1)
     {
         FatalIOErrorInFunction(in) << "fixedVoidFraction " << f.fixedEps << " in " << in.name()

@@ -1,5 +1,6 @@
 // Setting the inflow patches' velocity from their superficial velocity and the void fraction next to them.
 #include "inletVelocity.H"
+#include "uniformDimensionedFields.H"
 
 namespace Foam
 {
@@ -9,6 +10,15 @@ inletVelocity::inletVelocity(const fvMesh& mesh, const couplingSettings& couplin
     mesh_(mesh), coupling_(coupling)
 {
     for (const inflowSettings& f : coupling.inflows) scale_.push_back(f.uMfMultiple ? uMf : 1.0);
+    // for 0/U's superficialInletVelocity with uMfMultiple: the u_mf the inflows scale with
+    regIOobject::store
+    (
+        new uniformDimensionedScalarField
+        (
+            IOobject("uMf", mesh.time().constant(), mesh, IOobject::NO_READ, IOobject::NO_WRITE),
+            dimensionedScalar("uMf", dimVelocity, uMf)
+        )
+    );
 }
 
 
@@ -25,8 +35,9 @@ void inletVelocity::set(const volScalarField& alpha, volVectorField& U) const
         const inflowSettings& f = coupling_.inflows[k];
         if (f.fromBoundaryCondition)
         {
-            // interstitialInletVelocity sets U = inletVelocity/alpha itself: now, from this
-            // step's alpha, as the patch given in dpmProperties is set
+            // interstitialInletVelocity (U = inletVelocity/alpha) and superficialInletVelocity
+            // (U = -n u_s(t)/eps) set U themselves: now, from this step's alpha, as the
+            // patch given in dpmProperties is set
             U.boundaryFieldRef()[f.patch].updateCoeffs();
             continue;
         }

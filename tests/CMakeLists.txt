@@ -456,6 +456,10 @@ set_tests_properties(hardSphereFoam.restartBeforeStatistics PROPERTIES LABELS ca
 # restart from its shipped 0.01 s directory reaches that build's own 0.02 s bit for bit.
 add_test(NAME hardSphereFoam.restartStateVersion0 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/restart/stateVersion0.sh)
 set_tests_properties(hardSphereFoam.restartStateVersion0 PROPERTIES LABELS case ENVIRONMENT OMP_NUM_THREADS=1)
+# studies/flowStructureMap (issue 15): compare.py on synthetic runs of known Table A1 columns
+# (ours, the thesis's CSV, ratio, the windows' standard error), Allrun -list, a bad cell name.
+add_test(NAME studies.flowStructureMap COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/studies/flowStructureMapTest.sh)
+set_tests_properties(studies.flowStructureMap PROPERTIES LABELS unit)
 # Documentation: every dictionary keyword the readers accept (solvers/, and the drag laws'
 # coefficient lists in dpmLib/src/) is documented in docs/user/*.md; the self test proves
 # that the check fails when a reader gains an undocumented keyword.

@@ -50,6 +50,7 @@ format="${2:-ascii}"
 [ "$format" != binary ] || set_format "$work/restarted" binary
 allrun "$work/straight" 0.004
 allrun "$work/restarted" 0.002
+cp "$work/restarted/postProcessing/summary.json" "$work/summaryBeforeRestart.json"
 [ "$format" != mixed ] || set_format "$work/restarted" binary
 for entry in "endTime 0.004" "startFrom latestTime"; do
     # shellcheck disable=SC2086
@@ -191,5 +192,17 @@ print(f"differing: {bad}")
 # a comparison of nothing proves nothing: the state holds the particles, the time folder the
 # gas fields, and the bed writes its seven series
 ok = not bad and particles > 0 and files >= 5 and len(series) >= 7
-sys.exit(0 if ok else 1)
+
+# the restart's summary counts its own run: its collisions are the whole history's (those of
+# the straight run, exactly) less the restored ones, and the split of its wall time adds up
+import json
+first = json.load(open(os.path.join(os.path.dirname(a), "summaryBeforeRestart.json")))
+sr, ss = (json.load(open(f"{c}/postProcessing/summary.json")) for c in (b, a))
+own = (sr["collisionsSinceFill"] == ss["collisions"] and sr["collisions"] == ss["collisions"] - first["collisions"]
+       and 0 < sr["collisions"] and sr["gasSolveAndOtherWallTime"] >= 0
+       and sr["eventRepredictionWallTime"] + sr["collisionWallTime"] <= sr["wallTime"])
+print(f"restart's summary: collisions {sr['collisions']} = {ss['collisions']} (straight run) - {first['collisions']}"
+      f" (restored), since the fill {sr['collisionsSinceFill']}; gasSolveAndOtherWallTime {sr['gasSolveAndOtherWallTime']:.3g} s"
+      + ("" if own else ": FAIL"))
+sys.exit(0 if ok and own else 1)
 PY

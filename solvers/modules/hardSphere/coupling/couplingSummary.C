@@ -20,16 +20,22 @@ void dpmCouplingOf<D>::writeSummary(const std::string& stopped) const
     s.add("simulatedTime", simulated);
     s.add("wallTime", wall);
     s.add("wallSecondsPerSimulatedSecond", simulated > 0 ? wall/simulated : 0.0);
-    s.add("collisions", static_cast<long long>(st.collisions()));
-    s.add("particleParticleCollisions", static_cast<long long>(st.particleCollisions));
-    s.add("particleWallCollisions", static_cast<long long>(st.wallCollisions));
-    s.add("collisionsPerWallSecond", wall > 0 ? st.collisions()/wall : 0.0);
+    // this run's collisions and wall time (a restart restores the earlier runs' counters:
+    // statsAtStart_), and the whole history's collisions since the fill
+    const auto& s0 = statsAtStart_;
+    const long long collisions = st.collisions() - s0.collisions();
+    s.add("collisions", collisions);
+    s.add("particleParticleCollisions", static_cast<long long>(st.particleCollisions - s0.particleCollisions));
+    s.add("particleWallCollisions", static_cast<long long>(st.wallCollisions - s0.wallCollisions));
+    s.add("collisionsSinceFill", static_cast<long long>(st.collisions()));
+    s.add("collisionsPerWallSecond", wall > 0 ? collisions/wall : 0.0);
     // where the wall time goes: coupling kernels, the particle step's parts, the rest (gas)
-    const double particleStep = st.predictSeconds + st.listSeconds + st.eventSeconds;
+    const double predict = st.predictSeconds - s0.predictSeconds, list = st.listSeconds - s0.listSeconds;
+    const double events = st.eventSeconds - s0.eventSeconds, particleStep = predict + list + events;
     s.add("couplingWallTime", phase_.couplingSeconds());
-    s.add("eventRepredictionWallTime", st.predictSeconds);
-    s.add("neighbourListWallTime", st.listSeconds);
-    s.add("collisionWallTime", st.eventSeconds);
+    s.add("eventRepredictionWallTime", predict);
+    s.add("neighbourListWallTime", list);
+    s.add("collisionWallTime", events);
     s.add("gasSolveAndOtherWallTime", wall - phase_.couplingSeconds() - particleStep);
     s.add("gasDensity", gas_.density);
     s.add("gasViscosity", gas_.viscosity);

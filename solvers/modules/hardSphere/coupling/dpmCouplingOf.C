@@ -76,6 +76,7 @@ dpmCouplingOf<D>::dpmCouplingOf
         << ", inlet superficial velocity " << inlet_.superficial(phase_.now()) << " m/s" << nl
         << "Buoyant weight per area: " << phase_.buoyantWeightPerArea() << " Pa" << endl;
     if (restarted()) restoreState();
+    statsAtStart_ = phase_.sim().stats();
     locateOutlet();
 }
 
@@ -205,7 +206,7 @@ void dpmCouplingOf<D>::writeProgress()
 {
     const double t = phase_.now();
     progress_.setEndTime(mesh_.time().endTime().value());
-    progress_.step(t, clock_.elapsedTime(), phase_.sim().stats().collisions(),
+    progress_.step(t, clock_.elapsedTime(), phase_.sim().stats().collisions() - statsAtStart_.collisions(),
                    reached(t, mesh_.time().endTime().value(), phase_.deltaT()));
 }
 

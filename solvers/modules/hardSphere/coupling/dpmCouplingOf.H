@@ -77,6 +77,9 @@ private:
     particleCloud<D> cloud_;
     std::unique_ptr<dpm::Diagnostics<D>> diagnostics_;
     dpm::RunStart start_;
+    //- The engine's counters and timings when this run started (a restart restores the
+    //  earlier runs'): the summary and the progress line count this run's only
+    dpm::EngineStats statsAtStart_;
     clockTime clock_;
     progressMeter progress_;
     //- Rows of the .dat series every diagnostics sampleInterval (0: every step); the

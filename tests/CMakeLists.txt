@@ -9,6 +9,7 @@ set(DPM_UNIT_TESTS_ENGINE
     engine/collisionTest
     engine/dynamicsTest
     engine/engineTest
+    engine/tcModelTest
     engine/eventQueueTest
     engine/kineticTheoryTest
     coupling/overlapTest

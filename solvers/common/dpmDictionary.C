@@ -240,11 +240,19 @@ dpm::Settings Foam::dpmDictionary::readSettings
     }
     readSpecies(dict.subDict("species"), s);
     const dictionary& coll = dict.subDict("collision");
-    checkKeywords(coll, {"particleParticle", "particleWall", "minco", "maxCollisionsPerParticleStep"});
+    checkKeywords(coll, {"particleParticle", "particleWall", "minco", "maxCollisionsPerParticleStep", "tcModel"});
     s.particleParticle = readCollisionCoefficients(coll.subDict("particleParticle"));
     s.particleWall = readCollisionCoefficients(coll.subDict("particleWall"));
     s.minco = readInRange(coll, "minco", 0, GREAT, 1e-4, false);
     s.maxCollisionsPerParticleStep = readInRange(coll, "maxCollisionsPerParticleStep", 1, GREAT, 1e4, false);
+    if (coll.found("tcModel"))
+    {
+        // the TC model (hardSphere only): collisions within contactDuration of a particle's
+        // previous one are elastic
+        const dictionary& tc = coll.subDict("tcModel");
+        checkKeywords(tc, {"contactDuration"});
+        s.tcContactDuration = readInRange(tc, "contactDuration", 0, GREAT, 0, true);
+    }
     readNeighbourList(dict.subOrEmptyDict("neighbourList"), s);
     s.gravity = toArray(g);
     const vector aExternal = dict.getOrDefault<vector>("externalAcceleration", Zero);

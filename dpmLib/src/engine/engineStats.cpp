@@ -41,6 +41,7 @@ auto reals(Stats& st)
 void EngineStats::save(StateSink& w, const std::string& prefix) const
 {
     for (const auto& [name, value] : counters(*this)) w.putInts(prefix + name, {*value});
+    w.putInts(prefix + "tcElasticCollisions", {tcElasticCollisions});
     for (const auto& [name, value] : reals(*this)) w.put(prefix + name, *value);
     std::vector<double> impulse;
     for (const auto& wall : wallImpulse) impulse.insert(impulse.end(), wall.begin(), wall.end());
@@ -56,6 +57,8 @@ void EngineStats::restore(const StateSource& r, const std::string& prefix)
         *value = v[0];
     }
     for (const auto& [name, value] : reals(*this)) *value = r.scalar(prefix + name);
+    // states saved before the TC model have no such counter: none were made elastic
+    tcElasticCollisions = r.has(prefix + "tcElasticCollisions") ? r.ints(prefix + "tcElasticCollisions").at(0) : 0;
     const std::vector<double> impulse = r.get(prefix + "wallImpulse");
     if (impulse.size() != 18) throw Error("state file " + r.path() + ": " + prefix + "wallImpulse needs 6 x 3 values");
     for (int w = 0; w < 6; ++w)

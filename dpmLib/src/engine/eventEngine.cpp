@@ -29,6 +29,8 @@ HardSphereEngine<D, Rough>::HardSphereEngine(ParticleStore<D>& p, const Settings
     evPartner_.assign(n, noEvent);
     evPartnerCount_.assign(n, 0);
     count_.assign(n, 0);
+    // the TC model: no particle has collided yet
+    if (s.tcContactDuration > 0) lastCollision_.assign(n, -never);
 }
 
 template<int D, bool Rough>
@@ -202,13 +204,38 @@ void HardSphereEngine<D, Rough>::storeBody(const Body<D>& b, int k)
 }
 
 template<int D, bool Rough>
+CollisionCoefficients HardSphereEngine<D, Rough>::coefficients(const CollisionCoefficients& c, int i, int j)
+{
+    if (lastCollision_.empty()) return c;
+    const double tc = s_.tcContactDuration;
+    const bool recent = now_ - lastCollision_[i] < tc || (j >= 0 && now_ - lastCollision_[j] < tc);
+    lastCollision_[i] = now_;
+    if (j >= 0) lastCollision_[j] = now_;
+    if (!recent) return c;
+    ++stats_.tcElasticCollisions;
+    CollisionCoefficients elastic = c;
+    elastic.e = 1.0;
+    return elastic;
+}
+
+template<int D, bool Rough>
+void HardSphereEngine<D, Rough>::setLastCollisionTimes(const std::vector<double>& t)
+{
+    if (lastCollision_.empty()) return;         // the TC model is off: nothing to remember
+    if (t.size() != lastCollision_.size())
+        throw Error("the TC model's last collision times hold " + std::to_string(t.size())
+                    + " values for " + std::to_string(lastCollision_.size()) + " particles");
+    lastCollision_ = t;
+}
+
+template<int D, bool Rough>
 void HardSphereEngine<D, Rough>::collidePair(int i, int j)
 {
     Vec<D> n;
     for (int d = 0; d < D; ++d) n[d] = box_.minImage(d, h_[i].r[d] - h_[j].r[d]);
     n.normalize();
     Body<D> a = body(i), b = body(j);
-    const auto out = collide<D, Rough>(a, b, n, s_.particleParticle, s_.minco);
+    const auto out = collide<D, Rough>(a, b, n, coefficients(s_.particleParticle, i, j), s_.minco);
     storeBody(a, i);
     storeBody(b, j);
     stats_.dissipation.particleNormal += out.dissipatedNormal;
@@ -222,7 +249,7 @@ void HardSphereEngine<D, Rough>::collideWall(int i, int w)
     Vec<D> n = Vec<D>::Zero();
     n[w/2] = Box<D>::wallNormalSign(w);
     Body<D> a = body(i), wall;
-    const auto out = collide<D, Rough>(a, wall, n, s_.particleWall, s_.minco);
+    const auto out = collide<D, Rough>(a, wall, n, coefficients(s_.particleWall, i, -1), s_.minco);
     storeBody(a, i);
     stats_.dissipation.wallNormal += out.dissipatedNormal;
     stats_.dissipation.wallTangential += out.dissipatedTangential;

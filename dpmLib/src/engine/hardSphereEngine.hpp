@@ -37,6 +37,8 @@ public:
     void rebuildLists(double time) override;
     const EngineStats& stats() const override { return stats_; }
     void setStats(const EngineStats& s) override { stats_ = s; }
+    const std::vector<double>& lastCollisionTimes() const override { return lastCollision_; }
+    void setLastCollisionTimes(const std::vector<double>& t) override;
     double time() const override { return now_; }
     void checkNoOverlap() const override;
 
@@ -54,6 +56,10 @@ private:
     void storeBody(const Body<D>& b, int k);
     void collidePair(int i, int j);
     void collideWall(int i, int w);
+    //- The coefficients of a collision of particles i and j (j < 0: a wall) at now_: the
+    //  TC model's elastic ones if either collided within tcContactDuration, then both
+    //  remembered as colliding now.
+    CollisionCoefficients coefficients(const CollisionCoefficients& c, int i, int j);
     void predictAndImprove(int i, double horizon);
     void setEvent(int i, const Candidate& c);
     void checkListDisplacement(double T) const;
@@ -78,6 +84,7 @@ private:
     std::vector<double> evTime_;
     std::vector<int> evPartner_;
     std::vector<unsigned> evPartnerCount_, count_;
+    std::vector<double> lastCollision_;     // TC model only
     double now_, nextRebuild_, maxRadius_ = 0, halfSkin2_;
     bool buildRequested_ = true;
     std::int64_t collisionsThisStep_ = 0;

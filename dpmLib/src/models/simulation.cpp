@@ -44,6 +44,9 @@ void checkSettings(const Settings& s)
     checkCoefficients(s.particleParticle, "particleParticle");
     checkCoefficients(s.particleWall, "particleWall");
     require(s.minco >= 0.0, "minco must be >= 0");
+    require(s.tcContactDuration >= 0.0, "the TC model's contactDuration must be >= 0");
+    require(s.tcContactDuration == 0.0 || s.particleModel == "hardSphere",
+            "collision.tcModel applies to particleModel hardSphere (a soft contact lasts its contact time already)");
     require(s.neighbourList.skin > 0.0,
             "neighbourList skin must be > 0: a list holding only touching pairs cannot see any collision coming");
     require(s.neighbourList.updateInterval > 0.0, "neighbourList updateInterval must be > 0");

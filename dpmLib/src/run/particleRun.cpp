@@ -89,6 +89,7 @@ Summary runSummary(const ParticleRun& run, const RunStart& start, double wallTim
     s.add("particleParticleCollisions", static_cast<long long>(st.particleCollisions));
     s.add("particleWallCollisions", static_cast<long long>(st.wallCollisions));
     s.add("collisionsPerWallSecond", wallTime > 0 ? st.collisions()/wallTime : 0.0);
+    s.add("tcElasticCollisions", static_cast<long long>(st.tcElasticCollisions));
     s.add("collisionFrequencyPerParticle",
           simulated > 0 && n > 0 ? 2.0*st.particleCollisions/(simulated*n) : 0.0);
     s.add("maxCollisionsInStep", static_cast<long long>(st.maxCollisionsInStep));

@@ -71,6 +71,10 @@ struct Settings
     CollisionCoefficients particleParticle;
     CollisionCoefficients particleWall;
     double minco = 1e-4;                  // normal impact speed below which e = 1 (m/s)
+    //- TC model (Luding and McNamara 1998, as DynamO's): a collision of a particle less than
+    //  this time after its previous one is elastic in the normal direction (e = 1, friction
+    //  kept); 0: off, the exact model. Fewer collisions where contacts endure (issue 10).
+    double tcContactDuration = 0;         // s
     NeighbourListSettings neighbourList;
     std::array<double, 3> gravity{0, 0, 0};
     std::array<double, 3> externalAcceleration{0, 0, 0};

@@ -26,6 +26,7 @@ struct EngineStats
     std::int64_t maxCollisionsInStep = 0;
     std::int64_t pairPredictions = 0;
     std::int64_t subSteps = 0;           // time-driven models: integration sub-steps
+    std::int64_t tcElasticCollisions = 0;   // collisions the TC model made elastic
     double predictSeconds = 0;           // wall time in full re-predictions
     double listSeconds = 0;              // wall time in list builds
     double eventSeconds = 0;             // wall time processing events

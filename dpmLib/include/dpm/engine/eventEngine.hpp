@@ -28,6 +28,9 @@ public:
     virtual const EngineStats& stats() const = 0;
     //- Counters and accumulated dissipation carried over from a saved run (restart).
     virtual void setStats(const EngineStats& s) = 0;
+    //- The TC model's memory: each particle's last collision time (empty when it is off).
+    virtual const std::vector<double>& lastCollisionTimes() const = 0;
+    virtual void setLastCollisionTimes(const std::vector<double>& t) = 0;
     virtual double time() const = 0;
     //- Check no two particles overlap (brute force over the lists): throws if any do.
     virtual void checkNoOverlap() const = 0;

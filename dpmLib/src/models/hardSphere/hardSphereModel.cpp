@@ -13,6 +13,8 @@ template<int D>
 void HardSphereModel<D>::save(StateSink& w, const std::string& prefix) const
 {
     engine_->stats().save(w, prefix + "engine.");
+    // the TC model's memory, so that a restart continues bit-identically
+    if (!engine_->lastCollisionTimes().empty()) w.put(prefix + "engine.lastCollision", engine_->lastCollisionTimes());
 }
 
 template<int D>
@@ -22,6 +24,8 @@ void HardSphereModel<D>::restore(const StateSource& r, const std::string& prefix
     st.restore(r, prefix + "engine.");
     engine_ = makeEventEngine<D>(p_, s_, time);
     engine_->setStats(st);
+    // a state saved without the TC model: no particle counts as having collided recently
+    if (r.has(prefix + "engine.lastCollision")) engine_->setLastCollisionTimes(r.get(prefix + "engine.lastCollision"));
 }
 
 template class HardSphereModel<2>;

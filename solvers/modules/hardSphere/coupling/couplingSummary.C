@@ -28,6 +28,7 @@ void dpmCouplingOf<D>::writeSummary(const std::string& stopped) const
     s.add("particleParticleCollisions", static_cast<long long>(st.particleCollisions - s0.particleCollisions));
     s.add("particleWallCollisions", static_cast<long long>(st.wallCollisions - s0.wallCollisions));
     s.add("collisionsSinceFill", static_cast<long long>(st.collisions()));
+    s.add("tcElasticCollisions", static_cast<long long>(st.tcElasticCollisions - s0.tcElasticCollisions));
     s.add("collisionsPerWallSecond", wall > 0 ? collisions/wall : 0.0);
     // where the wall time goes: coupling kernels, the particle step's parts, the rest (gas)
     const double predict = st.predictSeconds - s0.predictSeconds, list = st.listSeconds - s0.listSeconds;

@@ -461,6 +461,10 @@ set_tests_properties(hardSphereFoam.restartStateVersion0 PROPERTIES LABELS case 
 # (ours, the thesis's CSV, ratio, the windows' standard error), Allrun -list, a bad cell name.
 add_test(NAME studies.flowStructureMap COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/studies/flowStructureMapTest.sh)
 set_tests_properties(studies.flowStructureMap PROPERTIES LABELS unit)
+# studies/speedAccuracy --quick (issue 13): the harness end to end on the particle-only scenes,
+# with the soft spheres' convergence to the hard spheres as they stiffen (about a minute).
+add_test(NAME studies.speedAccuracyQuick COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/studies/speedAccuracyQuick.sh)
+set_tests_properties(studies.speedAccuracyQuick PROPERTIES LABELS study TIMEOUT 900 ENVIRONMENT OMP_NUM_THREADS=1)
 # Documentation: every dictionary keyword the readers accept (solvers/, and the drag laws'
 # coefficient lists in dpmLib/src/) is documented in docs/user/*.md; the self test proves
 # that the check fails when a reader gains an undocumented keyword.

@@ -11,8 +11,9 @@ then only a smoke check). Scenes and their references:
   enskogGas     the granularGas tutorial (elastic disks, phi 0.5): collision frequency per particle
                 against Enskog's with Henderson's contact value, omega = 2 n d g(phi) sqrt(pi T),
                 g = (1 - 7 phi/16)/(1 - phi)^2; uncertainty 1/sqrt(collisions)
-  haffCooling   the same gas with e = 0.8: the granular temperature at the end against Haff's law
-                T = T0/(1 + t/tau)^2, 1/tau = (1 - e^2) omega0/(2 D) (dpmLib's kinetic-theory test)
+  haffCooling   the same gas with e = 0.9 to t = tau (T = T0/4): the granular temperature at the end
+                against Haff's law T = T0/(1 + t/tau)^2, 1/tau = (1 - e^2) omega0/(2 D) (dpmLib's
+                kinetic-theory test; later the gas clusters and the law fails)
   settlingBed   the settlingBed tutorial: the resting bed's mass centre against the exact hard-sphere
                 run of the same fill (the first choice, hardSphere)
 """
@@ -25,8 +26,9 @@ P = 'constant/dpmProperties'
 # scene: tutorial, end time (full, quick), edits, soft-sphere impact velocity (m/s) for maxOverlap
 SCENES = {
     'enskogGas': dict(tutorial='granularGas', end=(0.2, 0.02), edits={}, impact=0.3),
-    'haffCooling': dict(tutorial='granularGas', end=(0.05, 0.01),
-                        edits={'collision.particleParticle.e': '0.8', 'collision.particleWall.e': '0.8'},
+    # to T0/4 (t = tau = 0.03 s at e = 0.9), where dpmLib's Haff test holds the law to 3%
+    'haffCooling': dict(tutorial='granularGas', end=(0.03, 0.01),
+                        edits={'collision.particleParticle.e': '0.9', 'collision.particleWall.e': '0.9'},
                         impact=0.3),
     'settlingBed': dict(tutorial='settlingBed', end=(0.3, 0.1), edits={}, impact=0.6),
 }

@@ -16,22 +16,45 @@ then only a smoke check). Scenes and their references:
                 kinetic-theory test; later the gas clusters and the law fails)
   settlingBed   the settlingBed tutorial: the resting bed's mass centre against the exact hard-sphere
                 run of the same fill (the first choice, hardSphere)
+  bubblingBed   Table 3.1's base case (hardSphereFoam) continued from its developed state at 2 s with
+                each choice to 5 s, measured over 2.5-5 s in 0.5-s windows (bubblingBed.py: pressure
+                drop, its fluctuation and frequency, bed height, granular temperature, E_kin/E_tot,
+                void-fraction profile, bubble size and rise) against the exact model at DT 5e-5
+A choice's entries are dpmProperties entries, or FILE:entry for another file of the case. A point that
+runs past its scene's wall-time limit is killed and reported as a stall without a message (a defect).
 """
 import argparse, csv, json, math, os, shutil, subprocess, sys, time
+from concurrent.futures import ThreadPoolExecutor
+
+import bubblingBed
 
 here = os.path.dirname(os.path.abspath(__file__))
 repo = os.path.dirname(os.path.dirname(here))
 P = 'constant/dpmProperties'
 
-# scene: tutorial, end time (full, quick), edits, soft-sphere impact velocity (m/s) for maxOverlap
+# scene: tutorial, end time (full, quick), edits, soft-sphere impact velocity (m/s) for maxOverlap, the
+# choices run by default and the reference choice (scenes without a known answer), the wall-time limit
+# of a point (s, full run)
+PARTICLE_ONLY = ['hardSphere', 'hardSphere tc 1e-5', 'hardSphere tc 1e-4', 'hardSphere minco 1e-3', 'softSphere 4%',
+                 'softSphere 1%', 'softSphere 0.25%']
+BED_CHOICES = ['hardSphere DT 5e-5', 'hardSphere', 'hardSphere DT 2e-4', 'hardSphere tc 1e-5', 'hardSphere minco 1e-3',
+               'hardSphere skin 1', 'frictionless (no rotation)', 'softSphere 4%', 'cell momentum', 'virtualDepth',
+               'idealGas density']
 SCENES = {
     'enskogGas': dict(tutorial='granularGas', end=(0.2, 0.02), edits={}, impact=0.3),
     # to T0/4 (t = tau = 0.03 s at e = 0.9), where dpmLib's Haff test holds the law to 3%
     'haffCooling': dict(tutorial='granularGas', end=(0.03, 0.01),
                         edits={'collision.particleParticle.e': '0.9', 'collision.particleWall.e': '0.9'},
                         impact=0.3),
-    'settlingBed': dict(tutorial='settlingBed', end=(0.3, 0.1), edits={}, impact=0.6),
+    'settlingBed': dict(tutorial='settlingBed', end=(0.3, 0.1), edits={}, impact=0.6, reference='hardSphere'),
+    # from developed/2; the particle snapshots and the cloud are not needed (alpha every 0.025 s is)
+    'bubblingBed': dict(tutorial='bubblingBed', developed=True, end=(5.0, 2.1), statistics=(2.5, 2.05),
+                        edits={'diagnostics.particleOutput': 'no', 'diagnostics.cloud': 'no'}, impact=0.6,
+                        choices=BED_CHOICES, reference='hardSphere DT 5e-5', limit=5400),
 }
+for _sc in SCENES.values():
+    _sc.setdefault('choices', PARTICLE_ONLY)
+    _sc.setdefault('limit', 1800)
 # choice: dpmProperties edits (IMPACT: the scene's impact velocity)
 SOFT = 'softSphere'
 CHOICES = {
@@ -42,33 +65,96 @@ CHOICES = {
     'softSphere 4%': {'particleModel': SOFT, 'softSphereCoeffs': '{ maxOverlap 0.04; impactVelocity IMPACT; }'},
     'softSphere 1%': {'particleModel': SOFT, 'softSphereCoeffs': '{ maxOverlap 0.01; impactVelocity IMPACT; }'},
     'softSphere 0.25%': {'particleModel': SOFT, 'softSphereCoeffs': '{ maxOverlap 0.0025; impactVelocity IMPACT; }'},
+    'hardSphere DT 5e-5': {'system/controlDict:deltaT': '5e-5'},
+    'hardSphere DT 2e-4': {'system/controlDict:deltaT': '2e-4'},
+    'hardSphere skin 1': {'neighbourList.skin': '1'},
+    'frictionless (no rotation)': {'collision.particleParticle.mu': '0', 'collision.particleWall.mu': '0'},
+    'cell momentum': {'system/fvSolution:PIMPLE.faceMomentum': 'no'},
+    'virtualDepth': {'coupling.voidFraction2D': 'virtualDepth'},
+    'idealGas density': {'constant/gasProperties:densityModel': 'idealGas'},
 }
 
 
 def foam_set(case, entry, value, file=P):
-    subprocess.run(['foamDictionary', '-entry', entry, '-set', value, file], cwd=case, check=True,
-                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    """Set entry (FILE:entry for another file than dpmProperties) to value, adding it if absent."""
+    if ':' in entry:
+        file, entry = entry.split(':', 1)
+    for op in ('-set', '-add'):
+        if subprocess.run(['foamDictionary', '-entry', entry, op, value, file], cwd=case,
+                          stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL).returncode == 0:
+            return
+    raise RuntimeError(f'foamDictionary could not set {entry} in {case}/{file}')
 
 
-def run_point(scene, choice, quick, work):
+def prepare(case, sc, quick):
+    """A scene that starts from the tutorial's developed state: copy it, continue from it, statistics and
+    averages from the scene's start, a write every 0.025 s (the bubbles' tracking); blockMesh."""
+    if not sc.get('developed'):
+        return
+    src = os.path.join(case, 'developed')
+    state = sorted(d for d in os.listdir(src) if d[0].isdigit())[0]
+    shutil.copytree(os.path.join(src, state), os.path.join(case, state))
+    t_stat = str(sc['statistics'][1 if quick else 0])
+    foam_set(case, 'startFrom', 'latestTime', 'system/controlDict')
+    foam_set(case, 'writeInterval', '0.025', 'system/controlDict')
+    foam_set(case, 'functions.average.timeStart', t_stat, 'system/controlDict')
+    foam_set(case, 'coupling.statisticsStartTime', t_stat)
+    subprocess.run(['blockMesh'], cwd=case, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+
+
+def command_of(sc, edits, end):
+    start = (f'cp -r tutorials/{sc["tutorial"]} case; cp -r case/developed/2 case/; foamDictionary -entry startFrom '
+             f'-set latestTime system/controlDict; blockMesh; ' if sc.get('developed') else
+             f'cp -r tutorials/{sc["tutorial"]} case; ')
+    return start + '; '.join(set_command(k, v) for k, v in edits.items()) + \
+        f'; foamDictionary -entry endTime -set {end} system/controlDict; foamRun'
+
+
+def set_command(k, v):
+    file, entry = k.split(':', 1) if ':' in k else (P, k)
+    return f'foamDictionary -entry {entry} -set "{v}" {file}'
+
+
+def finished(case):
+    """A case that an earlier study run completed (its log ends with End and its summary exists)."""
+    log = os.path.join(case, 'log.foamRun')
+    return os.path.isfile(os.path.join(case, 'postProcessing', 'summary.json')) and os.path.isfile(log) and \
+        open(log).read().rstrip().endswith('End')
+
+
+def run_point(scene, choice, quick, work, reuse=False):
     sc = SCENES[scene]
-    case = os.path.join(work, f'{scene}-{choice.replace(" ", "_").replace("%", "pc")}')
-    shutil.rmtree(case, ignore_errors=True)
-    shutil.copytree(os.path.join(repo, 'tutorials', sc['tutorial']), case)
+    case = os.path.join(work, f'{scene}-{choice.replace(" ", "_").replace("%", "pc").replace("(", "").replace(")", "")}')
     edits = dict(sc['edits'])
     edits.update({k: v.replace('IMPACT', str(sc['impact'])) for k, v in CHOICES[choice].items()})
+    end = sc['end'][1 if quick else 0]
+    if reuse and finished(case):
+        s = json.load(open(os.path.join(case, 'postProcessing', 'summary.json')))
+        return dict(scene=scene, choice=choice, edits=edits, endTime=end, exitCode=0, seconds=s['wallTime'],
+                    case=case, command=command_of(sc, edits, end), status='ran', reused=True,
+                    summary={k: s[k] for k in s if not isinstance(s[k], (dict, list))},
+                    cost=s['wallTime']/s['simulatedTime'])
+    shutil.rmtree(case, ignore_errors=True)
+    shutil.copytree(os.path.join(repo, 'tutorials', sc['tutorial']), case)
+    prepare(case, sc, quick)
     for k, v in edits.items():
         foam_set(case, k, v)
-    end = sc['end'][1 if quick else 0]
     foam_set(case, 'endTime', str(end), 'system/controlDict')
+    limit = sc['limit'] if not quick else 600
     t0 = time.time()
     with open(os.path.join(case, 'log.foamRun'), 'w') as log:
-        rc = subprocess.run(['foamRun'], cwd=case, stdout=log, stderr=subprocess.STDOUT,
-                            env=dict(os.environ, OMP_NUM_THREADS='1')).returncode
+        try:
+            rc = subprocess.run(['foamRun'], cwd=case, stdout=log, stderr=subprocess.STDOUT, timeout=limit,
+                                env=dict(os.environ, OMP_NUM_THREADS='1')).returncode
+        except subprocess.TimeoutExpired:
+            rc = None
     point = dict(scene=scene, choice=choice, edits=edits, endTime=end, exitCode=rc, seconds=time.time() - t0,
-                 command=f'cp -r tutorials/{sc["tutorial"]} case; ' + '; '.join(
-                     f'foamDictionary -entry {k} -set "{v}" {P}' for k, v in edits.items())
-                 + f'; foamDictionary -entry endTime -set {end} system/controlDict; foamRun')
+                 case=case, command=command_of(sc, edits, end))
+    if rc is None:
+        last = [l for l in open(os.path.join(case, 'log.foamRun')).read().splitlines() if l.startswith('Time =')]
+        point.update(status='stalled', exitCode=-1, message=f'no message: killed after {limit} wall s, at '
+                     + (last[-1] if last else 'the start'))
+        return point
     if rc != 0:
         lines = open(os.path.join(case, 'log.foamRun')).read().splitlines()
         msg = next((l for i, l in enumerate(lines) if i > 0 and 'FOAM FATAL' in lines[i - 1]), '') or \
@@ -107,8 +193,11 @@ def error_of(point, reference):
     return s['massCentreMean']/reference['summary']['massCentreMean'] - 1, 0.0
 
 
+SCENE_MEASURE = {'enskogGas': 'collisionFrequency', 'haffCooling': 'granularTemperature', 'settlingBed': 'massCentre'}
+
+
 def pareto(points):
-    """Points not beaten in both cost and |error| by another."""
+    """Points (dicts with cost and error) not beaten in both cost and |error| by another."""
     front = []
     for p in points:
         if not any(q['cost'] <= p['cost'] and abs(q['error']) <= abs(p['error']) and q is not p
@@ -117,77 +206,151 @@ def pareto(points):
     return sorted(front, key=lambda p: p['cost'])
 
 
+def panel(ax, rows, stopped, title, xlabel='|error| (relative)'):
+    """One chart: rows of dict(choice, cost, error, uncertainty), log axes, error bars, the Pareto front,
+    and the choices that did not run named in grey."""
+    floor = 1e-6
+    rows = [r for r in rows if not math.isnan(r['error'])]
+    for r in rows:
+        x = max(abs(r['error']), floor)
+        u = r['uncertainty'] if not math.isnan(r['uncertainty']) else 0.0
+        ax.errorbar(x, r['cost'], xerr=[[min(u, x - floor*0.5)], [u]], fmt='o', capsize=3,
+                    color='tab:red' if 'soft' in r['choice'] else 'tab:blue')
+        ax.annotate(r['choice'], (x, r['cost']), fontsize=6, xytext=(3, 3), textcoords='offset points')
+    front = pareto(rows)
+    if len(front) > 1:
+        ax.plot([max(abs(r['error']), floor) for r in front], [r['cost'] for r in front], 'k--', lw=0.8,
+                label='Pareto front')
+        ax.legend(fontsize=7)
+    for k, (choice, status) in enumerate(stopped):
+        ax.text(0.02, 0.02 + 0.05*k, f'{choice}: {status}', transform=ax.transAxes, fontsize=6, color='tab:gray')
+    ax.set_xscale('log')
+    ax.set_yscale('log')
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel('wall s per simulated s')
+    ax.set_title(title, fontsize=9)
+
+
 def figure(path, points):
     import matplotlib
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt
-    scenes = [s for s in SCENES if any(p['scene'] == s for p in points)]
+    scenes = [s for s in SCENES if s != 'bubblingBed' and any(p['scene'] == s for p in points)]
+    if not scenes:
+        return
     fig, axes = plt.subplots(1, len(scenes), figsize=(5.2*len(scenes), 4.4), squeeze=False)
     for ax, scene in zip(axes[0], scenes):
-        ran = [p for p in points if p['scene'] == scene and p['status'] == 'ran' and not math.isnan(p['error'])]
-        floor = 1e-6
-        for p in ran:
-            x = max(abs(p['error']), floor)
-            ax.errorbar(x, p['cost'], xerr=[[min(p['uncertainty'], x - floor*0.5)], [p['uncertainty']]],
-                        fmt='o', capsize=3, color='tab:red' if 'soft' in p['choice'] else 'tab:blue')
-            ax.annotate(p['choice'], (x, p['cost']), fontsize=7, xytext=(3, 3), textcoords='offset points')
-        front = pareto(ran)
-        if len(front) > 1:
-            ax.plot([max(abs(p['error']), floor) for p in front], [p['cost'] for p in front], 'k--', lw=0.8,
-                    label='Pareto front')
-            ax.legend(fontsize=7)
-        for p in points:
-            if p['scene'] == scene and p['status'] != 'ran':
-                ax.text(0.02, 0.02, f"{p['choice']}: stopped", transform=ax.transAxes, fontsize=7, color='tab:gray')
-        ax.set_xscale('log')
-        ax.set_yscale('log')
-        ax.set_xlabel('|error| (relative)')
-        ax.set_ylabel('wall s per simulated s')
-        ax.set_title(scene)
+        panel(ax, [p for p in points if p['scene'] == scene and p['status'] == 'ran'],
+              [(p['choice'], p['status']) for p in points if p['scene'] == scene and p['status'] != 'ran'], scene)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
+
+
+def bed_figure(path, points):
+    """The bubbling bed: one panel per measure."""
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    bed = [p for p in points if p['scene'] == 'bubblingBed']
+    ran = [p for p in bed if p['status'] == 'ran' and p.get('errors')]
+    if not ran:
+        return
+    fig, axes = plt.subplots(3, 3, figsize=(15, 13))
+    for ax, m in zip(axes.flat, bubblingBed.MEASURES):
+        rows = [dict(choice=p['choice'], cost=p['cost'], error=p['errors'][m][0], uncertainty=p['errors'][m][1])
+                for p in ran]
+        panel(ax, rows, [(p['choice'], p['status']) for p in bed if p['status'] != 'ran'], f'bubblingBed: {m}',
+              'RMS difference of void fraction' if m in bubblingBed.ABSOLUTE else '|error| (relative)')
+    fig.suptitle(f'bubbling bed (Table 3.1), measures against {SCENES["bubblingBed"]["reference"]}', fontsize=11)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+
+
+def bed_errors(points, quick):
+    """The bubbling bed's measures of every point that ran, and their errors against the reference's."""
+    sc = SCENES['bubblingBed']
+    t0, t1 = sc['statistics'][1 if quick else 0], sc['end'][1 if quick else 0]
+    width = 0.5 if not quick else 0.025
+    ran = [p for p in points if p['scene'] == 'bubblingBed' and p['status'] == 'ran']
+    for p in ran:
+        m = bubblingBed.measures(p['case'], t0, t1, width, p['summary']['buoyantWeightPerArea'])
+        p['measures'] = {k: bubblingBed.scalar(v) for k, v in m.items()}
+        p['_m'] = m
+    ref = next((p for p in ran if p['choice'] == sc['reference']), None)
+    for p in ran:
+        if ref is None:
+            p['errors'] = {}
+            p['error'] = p['uncertainty'] = float('nan')
+            continue
+        p['errors'] = {k: list(v) for k, v in bubblingBed.errors(p['_m'], ref['_m']).items()}
+        p['error'], p['uncertainty'] = p['errors']['dpStd']      # the headline of the common chart
+    for p in ran:
+        del p['_m']
+
+
+def write_tables(out, points, commit, quick):
+    json.dump({'quick': quick, 'commit': commit, 'points': points}, open(os.path.join(out, 'speedAccuracy.json'), 'w'),
+              indent=1)
+    with open(os.path.join(out, 'speedAccuracy.csv'), 'w', newline='') as fh:
+        w = csv.writer(fh)
+        w.writerow(['scene', 'measure', 'choice', 'status', 'wallSecondsPerSimulatedSecond', 'error', 'uncertainty',
+                    'message', 'commit', 'command'])
+        for p in points:
+            rows = sorted(p['errors'].items()) if p.get('errors') else [(SCENE_MEASURE.get(p['scene'], ''),
+                                                                         (p.get('error', ''), p.get('uncertainty', '')))]
+            for measure, (e, u) in rows:
+                w.writerow([p['scene'], measure, p['choice'], p['status'], p.get('cost', ''), e, u, p.get('message', ''),
+                            commit, p['command']])
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument('--quick', action='store_true')
-    ap.add_argument('--scenes', default=','.join(SCENES))
-    ap.add_argument('--choices', default=','.join(CHOICES))
+    ap.add_argument('--scenes', default=','.join(s for s in SCENES if s != 'bubblingBed'),
+                    help='default: the particle-only scenes (bubblingBed takes hours)')
+    ap.add_argument('--choices', default=None, help="default: each scene's own list")
+    ap.add_argument('--jobs', type=int, default=1, help='points run at once (each on one thread)')
+    ap.add_argument('--reuse', action='store_true', help='keep the points an earlier run finished in --work')
     ap.add_argument('--out', default=here)
     ap.add_argument('--work', default=None, help='where the cases run (default OUT/runs)')
     a = ap.parse_args()
-    scenes, choices = a.scenes.split(','), a.choices.split(',')
-    for x, table in ((scenes, SCENES), (choices, CHOICES)):
-        bad = [k for k in x if k not in table]
-        if bad:
-            sys.exit(f'run.py: unknown {bad}; valid: {list(table)}')
+    scenes = a.scenes.split(',')
+    bad = [k for k in scenes if k not in SCENES] + [k for k in (a.choices or '').split(',') if k and k not in CHOICES]
+    if bad:
+        sys.exit(f'run.py: unknown {bad}; valid scenes: {list(SCENES)}; valid choices: {list(CHOICES)}')
     work = a.work or os.path.join(a.out, 'runs')
     os.makedirs(work, exist_ok=True)
     commit = subprocess.run(['git', '-C', repo, 'rev-parse', '--short', 'HEAD'], capture_output=True,
                             text=True).stdout.strip()
-    points = []
+    todo = [(scene, choice) for scene in scenes
+            for choice in (a.choices.split(',') if a.choices else SCENES[scene]['choices'])]
+
+    def one(sc_ch):
+        p = run_point(*sc_ch, a.quick, work, a.reuse)
+        print(f"{p['scene']:12s} {p['choice']:26s} " + (f"{p['cost']:10.4g} wall s/s" if p['status'] == 'ran' else
+              f"{p['status']}: {p['message'][:90]}"), flush=True)
+        return p
+    with ThreadPoolExecutor(max_workers=max(a.jobs, 1)) as pool:
+        points = list(pool.map(one, todo))
     for scene in scenes:
-        reference = None
-        for choice in choices:
-            p = run_point(scene, choice, a.quick, work)
-            if p['status'] == 'ran':
-                if scene == 'settlingBed' and choice == 'hardSphere':
-                    reference = p
-                p['error'], p['uncertainty'] = error_of(p, reference)
-            p['commit'] = commit
-            points.append(p)
-            print(f"{scene:12s} {choice:22s} " + (f"{p['cost']:10.4g} wall s/s  error {p['error']:+.4g} +- {p['uncertainty']:.2g}"
-                  if p['status'] == 'ran' else f"stopped: {p['message'][:90]}"), flush=True)
-    json.dump({'quick': a.quick, 'commit': commit, 'points': points}, open(os.path.join(a.out, 'speedAccuracy.json'), 'w'),
-              indent=1)
-    with open(os.path.join(a.out, 'speedAccuracy.csv'), 'w', newline='') as fh:
-        w = csv.writer(fh)
-        w.writerow(['scene', 'choice', 'status', 'wallSecondsPerSimulatedSecond', 'error', 'uncertainty', 'message',
-                    'commit', 'command'])
+        if scene == 'bubblingBed':
+            continue
+        ref = next((p for p in points if p['scene'] == scene and p['choice'] == SCENES[scene].get('reference')
+                    and p['status'] == 'ran'), None)
         for p in points:
-            w.writerow([p['scene'], p['choice'], p['status'], p.get('cost', ''), p.get('error', ''),
-                        p.get('uncertainty', ''), p.get('message', ''), commit, p['command']])
+            if p['scene'] == scene and p['status'] == 'ran':
+                p['error'], p['uncertainty'] = error_of(p, ref)
+    if 'bubblingBed' in scenes:
+        bed_errors(points, a.quick)
+    for p in points:
+        p['commit'] = commit
+        if p['status'] == 'ran':
+            print(f"{p['scene']:12s} {p['choice']:26s} {p['cost']:10.4g} wall s/s  error {p['error']:+.4g} +- "
+                  f"{p['uncertainty']:.2g}")
+    write_tables(a.out, points, commit, a.quick)
     figure(os.path.join(a.out, 'speedAccuracy.png'), points)
+    if 'bubblingBed' in scenes:
+        bed_figure(os.path.join(a.out, 'speedAccuracyBubblingBed.png'), points)
     print('wrote', ', '.join(os.path.join(a.out, f) for f in ('speedAccuracy.json', 'speedAccuracy.csv', 'speedAccuracy.png')))
 
 

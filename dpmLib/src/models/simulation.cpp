@@ -251,6 +251,13 @@ void Simulation<D>::restore(const StateSource& r, const std::string& prefix)
     startTime_ = r.scalar(prefix + "clock.startTime");
     steps_ = static_cast<long>(singleInt(r, prefix + "clock.steps"));
     time_ = r.scalar(prefix + "clock.time");
+    // A restart with another DT: the clock counts its steps from the restored time (with the
+    // saved DT the saved time is startTime + steps DT exactly, and the clock is kept as it was)
+    if (startTime_ + static_cast<double>(steps_)*s_.deltaT != time_)
+    {
+        startTime_ = time_;
+        steps_ = 0;
+    }
     externalWork_ = r.scalar(prefix + "externalWork");
     forceTotals_ = totals;
     restoreFlux(r, prefix);

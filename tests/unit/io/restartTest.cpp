@@ -92,6 +92,37 @@ TEST(Restart, ContinuesBitIdentically)
     EXPECT_GT(a.stats().collisions(), 10000);
 }
 
+// A restart with another DT (a user's legitimate change between runs) continues from the saved
+// time: each step then advances the clock by the new DT exactly (the clock once counted the saved
+// steps with the new DT: a state saved at 0.03 s after 300 steps of 1e-4 s resumed at 0.06 s).
+TEST(Restart, AnotherDeltaTContinuesFromTheSavedTime)
+{
+    Settings s = settlingBox2D(0.9, 0.2, 0.3);
+    InitialFill fill;
+    fill.nParticles = 100;
+    Simulation<2> a = makeSimulation<2>(s, fill);
+    for (int k = 0; k < 300; ++k) a.step();
+    const std::string file = scratch("dpmRestartDeltaT.h5");
+    {
+        StateWriter w(file);
+        a.save(w);
+        w.commit();
+    }
+    const double saved = a.time();
+    s.deltaT = 2*s.deltaT;
+    Simulation<2> b = makeSimulation<2>(s, fill);
+    {
+        const StateReader r(file);
+        b.restore(r);
+    }
+    std::remove(file.c_str());
+    EXPECT_EQ(b.time(), saved);
+    for (int k = 0; k < 10; ++k) b.step();
+    // 10 steps of the new DT from the saved time: to the last bit of the sum's rounding
+    EXPECT_NEAR(b.time(), saved + 10*s.deltaT, 1e-12*saved);
+    for (double t : b.particles().t) EXPECT_LE(t, b.time());
+}
+
 // A state file missing an entry is refused naming the entry; one saved by another
 // particle model (no sim.model.hardSphere marker) is refused naming the model.
 TEST(Restart, IncompleteOrForeignStateIsRefused)

@@ -148,6 +148,14 @@ void dpmCouplingOf<D>::stepParticles()
     {
         couplingFatal(e.what());
     }
+    const double gasTime = mesh_.time().value();
+    if (std::abs(sim.time() - gasTime) > 1e-6*phase_.deltaT())
+    {
+        std::ostringstream os;
+        os << "the particles' clock is at " << sim.time() << " s after the step, the gas's at " << gasTime
+           << " s: the particles and the gas no longer step together (a state file from another case?)";
+        couplingFatal(os.str());
+    }
     Info<< "Particles: " << label(sim.stats().collisions() - before) << " collisions this step, "
         << label(sim.stats().collisions()) << " in all" << endl;
     checkStall(sim.stats().collisions() - before,

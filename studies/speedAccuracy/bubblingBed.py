@@ -1,0 +1,114 @@
+"""The bubbling-bed scene of the speed-accuracy study (issue 13): Table 3.1's base case continued from the
+tutorial's developed state at 2 s (tutorials/bubblingBed/developed/2) with each model choice, and its
+measures over windows, each with its standard error from the window-to-window scatter.
+
+Measures (window W s, default 0.5: longer than the pressure signal's correlation time, about 0.3 s in
+this bed, docs/validation.md):
+  dpToWeight        time-averaged bed pressure drop over the buoyant weight per area (bedPressureDrop.dat)
+  dpStd             standard deviation of the pressure drop within a window (eq. 2.56), Pa
+  dpFrequency       the dominant frequency of the pressure drop: the peak of the window's power spectrum
+                    (Hann, zero-padded to 0.05 Hz), Hz
+  bedHeight         the bed's mass centre (eq. 3.8, flowStructure.dat), m
+  granularTemp      the granular temperature (eq. 2.54, flowStructure.dat), (m/s)^2
+  EkinToEtot        E_kin/E_tot (Table A1's column, energyBudget.dat)
+  voidProfile       the time-averaged layer-mean void fraction over height (alpha at write times): the
+                    error is the root-mean-square difference from the reference's profile (absolute)
+  bubbleDiameter    the mean 2-D equivalent bubble diameter (bin/plotting's detector), m
+  bubbleRise        the mean rise velocity of the bubbles tracked between write times, m/s
+Errors are relative (value/reference - 1), except voidProfile's; the uncertainty combines both
+standard errors.
+"""
+import math
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'common'))
+from studyStats import load_tableA1, read_cell_field, standard_error, time_dirs, windows  # noqa: E402
+
+NX, NY, WIDTH, HEIGHT = 20, 40, 0.1, 0.4        # tutorials/bubblingBed/system/blockMeshDict
+START = 2.0                                     # the developed state
+MEASURES = ('dpToWeight', 'dpStd', 'dpFrequency', 'bedHeight', 'granularTemp', 'EkinToEtot', 'voidProfile',
+            'bubbleDiameter', 'bubbleRise')
+ABSOLUTE = ('voidProfile',)
+
+
+def dominant_frequency(t, p):
+    """The frequency (Hz) of the largest peak of the power spectrum of p(t) (mean removed, Hann window)."""
+    dt = float(np.median(np.diff(t)))
+    x = (p - p.mean())*np.hanning(len(p))
+    n = max(len(p), int(round(1/(0.05*dt))))        # zero-padded to a 0.05-Hz grid
+    power = np.abs(np.fft.rfft(x, n))**2
+    f = np.fft.rfftfreq(n, dt)
+    power[f < 0.5] = 0                              # below two cycles per window: drift, not bubbling
+    return float(f[int(np.argmax(power))])
+
+
+def layer_profile(case, t0, t1):
+    """Mean over the write times in (t0, t1] of the layer-mean void fraction (NY values, bottom up)."""
+    rows = [read_cell_field(os.path.join(d, 'alpha')).reshape(NY, NX).mean(axis=1)
+            for t, d in time_dirs(case) if t0 < t <= t1 + 1e-9 and os.path.isfile(os.path.join(d, 'alpha'))]
+    return np.mean(rows, axis=0) if rows else None
+
+
+def bubbles(case, t0, t1):
+    """Mean bubble diameter and rise velocity over the write times in (t0, t1] (bin/plotting's detector)."""
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', 'bin'))
+    from plotting.bubbles import find_bubbles, track
+    xc, yc = (np.arange(NX) + 0.5)*WIDTH/NX, (np.arange(NY) + 0.5)*HEIGHT/NY
+    series = [(t, find_bubbles(read_cell_field(os.path.join(d, 'alpha')).reshape(NY, NX), xc, yc))
+              for t, d in time_dirs(case) if t0 < t <= t1 + 1e-9 and os.path.isfile(os.path.join(d, 'alpha'))]
+    sizes = [b['diameter'] for _, bs in series for b in bs]
+    rising = [r['riseVelocity'] for r in track(series, HEIGHT/2)[0] if r['riseVelocity'] > 0]
+    return (float(np.mean(sizes)) if sizes else math.nan, float(np.mean(rising)) if rising else math.nan)
+
+
+def measures(case, t0, t1, width, weight):
+    """{measure: (mean over the windows, standard error)} of a case over [t0, t1]; voidProfile as
+    (profile, per-layer standard errors)."""
+    tA = load_tableA1()
+    pp = os.path.join(case, 'postProcessing')
+    dp = tA.series(os.path.join(pp, 'bedPressureDrop.dat'))
+    fs = tA.series(os.path.join(pp, 'flowStructure.dat'))
+    eb = tA.series(os.path.join(pp, 'energyBudget.dat'))
+    per = {m: [] for m in MEASURES}
+    for a, b in windows(t0, t1, width):
+        sel = (dp['time'] > a) & (dp['time'] <= b + 1e-9)
+        p = dp['pressureDrop'][sel]
+        per['dpToWeight'].append(p.mean()/weight)
+        per['dpStd'].append(p.std())
+        per['dpFrequency'].append(dominant_frequency(dp['time'][sel], p))
+        fsel = (fs['time'] > a) & (fs['time'] <= b + 1e-9)
+        per['bedHeight'].append(fs['massCentre'][fsel].mean())
+        per['granularTemp'].append(fs['theta'][fsel].mean())
+        esel = (eb['time'] > a) & (eb['time'] <= b + 1e-9)
+        per['EkinToEtot'].append(np.mean(eb['Ekin'][esel]/(eb['Ekin'][esel] + eb['Erot'][esel] + eb['Epot'][esel])))
+        per['voidProfile'].append(layer_profile(case, a, b))
+        d, u = bubbles(case, a, b)
+        per['bubbleDiameter'].append(d)
+        per['bubbleRise'].append(u)
+    out = {m: (float(np.nanmean(v)), standard_error(v)) for m, v in per.items() if m != 'voidProfile'}
+    profiles = np.array([p for p in per['voidProfile'] if p is not None])
+    out['voidProfile'] = (profiles.mean(axis=0), profiles.std(axis=0, ddof=1)/math.sqrt(len(profiles))
+                          if len(profiles) > 1 else np.full(NY, math.nan))
+    return out
+
+
+def errors(ours, ref):
+    """{measure: (error, uncertainty)} of a point's measures against the reference's."""
+    out = {}
+    for m in MEASURES:
+        (v, u), (r, ur) = ours[m], ref[m]
+        if m == 'voidProfile':
+            d = v - r
+            out[m] = (float(np.sqrt(np.mean(d*d))), float(np.sqrt(np.mean(u*u + ur*ur))))
+        else:
+            out[m] = (v/r - 1, math.hypot(u/r, v*ur/(r*r)))
+    return out
+
+
+def scalar(m):
+    """A measure's value for the JSON table (profiles as lists)."""
+    v, u = m
+    return [np.asarray(v).tolist(), np.asarray(u).tolist()]

@@ -29,7 +29,7 @@ set(DPM_UNIT_TESTS_FILES
     io/particleOutputTest
     io/restartTest
 )
-list(APPEND DPM_UNIT_TESTS_ENGINE models/particleModelTest models/softSphereTest models/hertzContactTest models/softSpherePackingTest)
+list(APPEND DPM_UNIT_TESTS_ENGINE models/modelChoiceTest models/particleModelTest models/softSphereTest models/hertzContactTest models/softSpherePackingTest)
 list(APPEND DPM_UNIT_TESTS_FILES models/particleExchangeTest)
 # Every unit test runs with floating-point traps on (unit/trappingMain.cpp).
 add_library(trappingMain OBJECT unit/trappingMain.cpp)
@@ -152,6 +152,30 @@ case_test(dpmRun.settlingBedSoftSphere settlingBed ok
     --check "less(s['granularTemperatureEnd'], 1e-6)"
     --check "less(s['model_maxOverlapFraction'], 0.02)"
     --check "less(s['energy_maxClosureError'], 0.02)")
+
+# particleModel auto (issue 13): the cheapest choice of studies/speedAccuracy/modelChoices.csv
+# within the default accuracy (2%) on the nearest measured scene. An elastic granular gas
+# (no gravity) is the enskogGas scene, where the exact model is both the cheapest and the most
+# accurate row; the settling bed (particles falling in the box, T/(g h) < 1 with h their mass centre above the floor) is the settlingBed
+# scene, whose cheapest row within 2% is the soft spheres at 4% overlap (1.0% lower bed, 5.7
+# times cheaper): it packs within the exact model's bounds (dpmRun.settlingBed above).
+case_test(dpmRun.granularGasAuto granularGas ok
+    --set ${P} particleModel auto
+    --log "particleModel auto: hardSphere, for the nearest measured scene enskogGas"
+    --check "s['autoScene'] == 'enskogGas' and s['autoChoice'] == 'hardSphere' and s['particleModel'] == 'hardSphere'"
+    --check "s['autoMeasured'] == 1 and s['autoAccuracy'] == 0.02")
+case_test(dpmRun.settlingBedAuto settlingBed ok
+    --set ${P} particleModel auto
+    --log "particleModel auto: softSphere 4%, for the nearest measured scene settlingBed"
+    --check "s['autoScene'] == 'settlingBed' and s['autoChoice'] == 'softSphere 4%' and s['particleModel'] == 'softSphere'"
+    --check "less(s['autoRequiredAccuracy'], s['autoAccuracy'])"
+    --check "between(0.80, s['nParticles']*pi/4*d**2/(L[0]*2*s['bedMassCentre']), pi/(2*sqrt(3)))")
+# With an accuracy tighter than any soft row meets but the 1% one (0.07% off), the same bed runs that.
+case_test(dpmRun.settlingBedAutoTight settlingBed ok
+    --set ${P} particleModel auto
+    --set ${P} autoCoeffs {}
+    --set ${P} autoCoeffs/accuracy 0.001
+    --check "s['autoChoice'] == 'softSphere 1%' and s['autoAccuracy'] == 0.001")
 
 # Bad input: a clear error naming file and keyword, non-zero exit, earlier summary kept.
 case_test(dpmRun.badRestitution granularGas fail --keep-summary

@@ -221,20 +221,24 @@ dpm::Settings Foam::dpmDictionary::readSettings
     }
     wordList allowed
     (
-        {"particleModel", "softSphereCoeffs", "dimension", "domain", "species", "collision", "neighbourList",
+        {"particleModel", "softSphereCoeffs", "autoCoeffs", "dimension", "domain", "species", "collision", "neighbourList",
          "externalAcceleration", "initialParticles", "nThreads", "progressInterval", "diagnostics", "particleFlux"}
     );
     allowed.append(extraKeywords);
     checkKeywords(dict, allowed);
     dpm::Settings s;
     s.particleModel = dict.getOrDefault<word>("particleModel", word(s.particleModel));
-    const std::vector<std::string> models = dpm::particleModelNames();
+    std::vector<std::string> models = dpm::particleModelNames();
+    models.push_back("auto");               // the cheapest measured choice (dpm/models/modelChoice.hpp)
     if (std::find(models.begin(), models.end(), s.particleModel) == models.end())
     {
         FatalIOErrorInFunction(dict)
             << "Unknown particleModel " << s.particleModel << " in " << dict.name()
             << "; valid models: " << wordList(models.begin(), models.end()) << exit(FatalIOError);
     }
+    const dictionary& autoDict = dict.subOrEmptyDict("autoCoeffs");
+    checkKeywords(autoDict, {"accuracy"});
+    s.autoModel.accuracy = readInRange(autoDict, "accuracy", 0, 1, s.autoModel.accuracy, false);
     readSoftSphere(dict.subOrEmptyDict("softSphereCoeffs"), s.softSphere);
     s.domain.dimension = dict.get<label>("dimension");
     if (s.domain.dimension != 2 && s.domain.dimension != 3)

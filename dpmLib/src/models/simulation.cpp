@@ -59,6 +59,11 @@ Simulation<D>::Simulation(const Settings& s, ParticleStore<D> particles, double 
 :
     s_(s), p_(std::move(particles)), time_(startTime), startTime_(startTime)
 {
+    if (s_.particleModel == "auto")
+    {
+        autoBase_ = s_;
+        chooseModel();
+    }
     checkSettings(s_);
 #ifdef _OPENMP
     if (s_.nThreads > 0) omp_set_num_threads(s_.nThreads);
@@ -81,6 +86,20 @@ Simulation<D>::Simulation(const Settings& s, ParticleStore<D> particles, double 
         rules_ = std::make_unique<FluxRules<D>>(s_);
         exchangeSteps_ = std::max(1L, std::lround(rules_->interval()/s_.deltaT));
     }
+}
+
+//- particleModel auto: from the particles now (the fill, or a restored state) and the gas the
+//  application describes, the cheapest measured choice within the accuracy (modelChoice.hpp).
+template<int D>
+void Simulation<D>::chooseModel()
+{
+    SceneIndicators in = particleIndicators(p_, autoBase_);
+    in.gas = autoBase_.autoModel.gas;
+    in.uOverUmf = autoBase_.autoModel.uOverUmf;
+    in.particleFlux = !autoBase_.fluxRules.empty();
+    choice_ = dpm::chooseModel(parseModelChoices(builtInModelChoices()), in, autoBase_.autoModel.accuracy);
+    s_ = autoBase_;
+    applyChoice(s_, choice_.row);
 }
 
 template<int D>
@@ -247,6 +266,12 @@ void Simulation<D>::restore(const StateSource& r, const std::string& prefix)
         for (int d = 0; d < 3; ++d) totals[k].impulse[d] = impulse[d];
     }
     p_ = std::move(p);
+    if (!choice_.scene.empty())         // auto: choose again for the restored particles
+    {
+        chooseModel();
+        checkSettings(s_);
+        model_ = makeParticleModel<D>(p_, s_, r.scalar(prefix + "clock.time"));
+    }
     validateParticles(p_, Box<D>(s_.domain), "restart particles", model_->overlapsAllowed());
     startTime_ = r.scalar(prefix + "clock.startTime");
     steps_ = static_cast<long>(singleInt(r, prefix + "clock.steps"));

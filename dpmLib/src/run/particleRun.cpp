@@ -1,6 +1,7 @@
 // Particle-only runs: dimension dispatch, particle set-up and the run summary.
 #include "dpm/run/particleRun.hpp"
 #include "dpm/core/error.hpp"
+#include "dpm/diagnostics/choiceSummary.hpp"
 #include "dpm/diagnostics/fluxSummary.hpp"
 
 namespace dpm {
@@ -35,6 +36,7 @@ public:
     }
     std::string modelType() const override { return sim_.model().type(); }
     std::string modelDescription() const override { return sim_.model().description(); }
+    const ModelChoice* modelChoice() const override { return sim_.modelChoice(); }
     std::vector<std::pair<std::string, double>> modelFigures() const override { return sim_.model().figures(); }
     double time() const override { return sim_.time(); }
     std::size_t nParticles() const override { return sim_.particles().size(); }
@@ -86,6 +88,7 @@ Summary runSummary(const ParticleRun& run, const RunStart& start, double wallTim
     Summary s;
     s.add("nParticles", n);
     s.add("particleModel", run.modelType());
+    addChoiceSummary(s, run.modelChoice());
     for (const auto& [name, value] : run.modelFigures()) s.add("model_" + name, value);
     s.add("simulatedTime", simulated);
     s.add("steps", static_cast<long long>(st.steps));

@@ -6,6 +6,7 @@
 #include "addToRunTimeSelectionTable.H"
 
 #include "dpm/core/error.hpp"
+#include "dpm/diagnostics/choiceSummary.hpp"
 
 namespace Foam
 {
@@ -96,6 +97,10 @@ particles::particles(Time& runTime)
         fatal(e, runTime);
     }
     clock_.resetTime();     // the wall time of the steps, as before the module form
+    if (const dpm::ModelChoice* c = run_->modelChoice())
+    {
+        Info<< dpm::describeChoice(*c).c_str() << nl;
+    }
     Info<< "Particle model: " << run_->modelDescription().c_str() << nl
         << "Particles: " << label(run_->nParticles()) << ", steps: " << nSteps << nl << endl;
 }

@@ -85,9 +85,19 @@ struct FluxRuleSettings
     std::uint64_t seed = 1;
 };
 
+//- particleModel auto (models/modelChoice.hpp): the accuracy asked for and what the application
+//  knows of the gas (hardSphereFoam: coupled, the distributor's u over u_mf at the start).
+struct AutoModelSettings
+{
+    double accuracy = 0.02;
+    bool gas = false;
+    double uOverUmf = -1;                 // -1: unknown (no inlet, or set by 0/U's condition)
+};
+
 struct Settings
 {
     std::string particleModel = "hardSphere";   // models/particleModel.hpp: how particles move in DT
+    AutoModelSettings autoModel;          // read when particleModel is auto
     DomainSettings domain;
     std::vector<Species> species{Species{}};
     CollisionCoefficients particleParticle;

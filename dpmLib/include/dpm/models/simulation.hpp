@@ -6,6 +6,7 @@
 #include "dpm/core/settings.hpp"
 #include "dpm/core/state.hpp"
 #include "dpm/flux/fluxRules.hpp"
+#include "dpm/models/modelChoice.hpp"
 #include "dpm/models/particleModel.hpp"
 
 #include <array>
@@ -56,6 +57,8 @@ public:
     const EngineStats& stats() const { return model_->stats(); }
     ParticleModel<D>& model() { return *model_; }
     const ParticleModel<D>& model() const { return *model_; }
+    //- What particleModel auto chose, at the start or the last restart (nullptr: a model by name).
+    const ModelChoice* modelChoice() const { return choice_.scene.empty() ? nullptr : &choice_; }
     //- Work done by external forces so far.
     double externalWork() const { return externalWork_; }
     //- Work and momentum each external force gave the particles so far, by role.
@@ -94,6 +97,10 @@ private:
     Settings s_;
     ParticleStore<D> p_;
     std::unique_ptr<ParticleModel<D>> model_;
+    //- particleModel auto: the settings as read (auto) and what was chosen from them
+    Settings autoBase_;
+    ModelChoice choice_;
+    void chooseModel();
     std::vector<std::unique_ptr<ExternalForce<D>>> forces_;
     std::vector<KickResult> forceTotals_;
     double time_, startTime_;

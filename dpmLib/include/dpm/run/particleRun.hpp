@@ -30,6 +30,8 @@ public:
     //- The particle model that runs (its name, its start-up line and summary figures).
     virtual std::string modelType() const = 0;
     virtual std::string modelDescription() const = 0;
+    //- What particleModel auto chose (nullptr: a model by name).
+    virtual const ModelChoice* modelChoice() const = 0;
     virtual std::vector<std::pair<std::string, double>> modelFigures() const = 0;
 };
 

@@ -1,4 +1,5 @@
 // postProcessing/summary.json of a coupled run (each part adds its keys) and the void-fraction profile.
+#include "dpm/diagnostics/choiceSummary.hpp"
 #include "dpm/diagnostics/fluxSummary.hpp"
 #include "dpmCouplingOf.H"
 #include "OFstream.H"
@@ -18,6 +19,7 @@ void dpmCouplingOf<D>::writeSummary(const std::string& stopped) const
     s.add("nParticles", static_cast<long long>(sim.particles().size()));
     dpm::addFluxSummary(s, sim);
     s.add("particleModel", sim.model().type());
+    dpm::addChoiceSummary(s, sim.modelChoice());
     for (const auto& [name, value] : sim.model().figures()) s.add("model_" + name, value);
     s.add("simulatedTime", simulated);
     s.add("wallTime", wall);

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "dpm/core/error.hpp"
+#include "dpm/diagnostics/choiceSummary.hpp"
 
 namespace Foam
 {
@@ -76,6 +77,10 @@ dpmCouplingOf<D>::dpmCouplingOf
         << ", inlet superficial velocity " << inlet_.superficial(phase_.now()) << " m/s" << nl
         << "Buoyant weight per area: " << phase_.buoyantWeightPerArea() << " Pa" << endl;
     if (restarted()) restoreState();
+    if (const dpm::ModelChoice* c = phase_.sim().modelChoice())
+    {
+        Info<< dpm::describeChoice(*c).c_str() << endl;
+    }
     statsAtStart_ = phase_.sim().stats();
     locateOutlet();
 }

@@ -40,6 +40,13 @@ particlePhase<D>::particlePhase(const fvMesh& mesh, const IOdictionary& props, c
     {
         uMf_ = dpm::minimumFluidizationVelocity(system_, coupling_.minimumFluidizationVoidFraction);
         uTerminal_ = dpm::terminalVelocity(system_);
+        settings_.autoModel.gas = true;     // particleModel auto: a gas-fluidized scene or a bed below u_mf
+        if (coupling_.inletGiven && !coupling_.inflows[0].fromBoundaryCondition)
+        {
+            const inflowSettings& in = coupling_.inflows[0];
+            settings_.autoModel.uOverUmf =
+                in.superficial->value(mesh.time().value())*(in.uMfMultiple ? uMf_ : 1.0)/uMf_;
+        }
         const bool rotation = dpm::needsRotation(settings_);
         auto particles = fill.type == dpm::InitialFill::Type::list
             ? dpm::listedParticles<D>(settings_, fill, rotation) : dpm::generateParticles<D>(settings_, fill, rotation);

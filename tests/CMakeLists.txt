@@ -177,6 +177,21 @@ case_test(dpmRun.settlingBedAutoTight settlingBed ok
     --set ${P} autoCoeffs/accuracy 0.001
     --check "s['autoChoice'] == 'softSphere 1%' and s['autoAccuracy'] == 0.001")
 
+# Where the soft spheres fail (studies/speedAccuracy/stability.py): with 1 or 2 sub-steps per
+# contact the settling bed's energy budget closed only to 187% and the bed never came to rest, a
+# silent bad result, now refused at the start; a target overlap at the overlap limit would stop at
+# the first fast impact, also refused at the start.
+case_test(dpmRun.softSphereTooFewSubSteps settlingBed fail
+    --set ${P} particleModel softSphere
+    --set ${P} softSphereCoeffs {}
+    --set ${P} softSphereCoeffs/stepsPerContact 2
+    --log "stepsPerContact 2 is below 5: a contact resolved in fewer sub-steps gains or loses energy")
+case_test(dpmRun.softSphereOverlapAtLimit settlingBed fail
+    --set ${P} particleModel softSphere
+    --set ${P} softSphereCoeffs {}
+    --set ${P} softSphereCoeffs/maxOverlap 0.2
+    --log "maxOverlap 0.2.* is not below overlapLimit 0.1")
+
 # Bad input: a clear error naming file and keyword, non-zero exit, earlier summary kept.
 case_test(dpmRun.badRestitution granularGas fail --keep-summary
     --set ${P} collision/particleParticle/e 1.5

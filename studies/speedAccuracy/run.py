@@ -122,6 +122,14 @@ def finished(case):
         open(log).read().rstrip().endswith('End')
 
 
+def failure_message(case, rc):
+    """The message a stopped run's log gives (the line after FOAM FATAL, or the first error line)."""
+    lines = open(os.path.join(case, 'log.foamRun')).read().splitlines()
+    msg = next((l for i, l in enumerate(lines) if i > 0 and 'FOAM FATAL' in lines[i - 1]), '') or \
+        next((l for l in lines if 'rror' in l), 'exit code %d' % rc)
+    return msg.strip().strip('"')
+
+
 def run_point(scene, choice, quick, work, reuse=False):
     sc = SCENES[scene]
     case = os.path.join(work, f'{scene}-{choice.replace(" ", "_").replace("%", "pc").replace("(", "").replace(")", "")}')
@@ -156,10 +164,7 @@ def run_point(scene, choice, quick, work, reuse=False):
                      + (last[-1] if last else 'the start'))
         return point
     if rc != 0:
-        lines = open(os.path.join(case, 'log.foamRun')).read().splitlines()
-        msg = next((l for i, l in enumerate(lines) if i > 0 and 'FOAM FATAL' in lines[i - 1]), '') or \
-              next((l for l in lines if 'rror' in l), 'exit code %d' % rc)
-        point.update(status='stopped', message=msg.strip().strip('"'))
+        point.update(status='stopped', message=failure_message(case, rc))
         return point
     s = json.load(open(os.path.join(case, 'postProcessing', 'summary.json')))
     point.update(status='ran', summary={k: s[k] for k in s if not isinstance(s[k], (dict, list))},

@@ -22,6 +22,9 @@ constexpr long parallelMinimum = 4096;
 
 } // namespace
 
+//- Sub-steps per contact below which the integration is not trusted (refused).
+constexpr int minStepsPerContact = 5;
+
 template<int D>
 SoftSphereModel<D>::SoftSphereModel(ParticleStore<D>& particles, const Settings& s, double startTime)
 :
@@ -32,6 +35,17 @@ SoftSphereModel<D>::SoftSphereModel(ParticleStore<D>& particles, const Settings&
           && ss.overlapLimit > 0 && ss.tangentialStiffnessRatio >= 0))
         throw Error("softSphereCoeffs: stepsPerContact >= 1, maxOverlap, impactVelocity, overlapLimit > 0,"
                     " kn, tangentialStiffnessRatio >= 0 (0: derived)");
+    // Measured (studies/speedAccuracy/stability.py, the settling bed at 4% overlap): with 1 or 2
+    // sub-steps per contact the energy budget closed only to 187% and the bed never came to rest,
+    // a silent bad result; 5 gave 3.0%, 20 gave 0.6%.
+    if (ss.stepsPerContact < minStepsPerContact)
+        throw Error("softSphereCoeffs: stepsPerContact " + std::to_string(ss.stepsPerContact) + " is below "
+                    + std::to_string(minStepsPerContact) + ": a contact resolved in fewer sub-steps gains or loses"
+                    " energy (a settling bed's budget closed only to 187% with 1 or 2, to 3% with 5, 0.6% with 20)");
+    if (normalLawByName(ss.normalLaw) != NormalLaw::hertz && ss.kn == 0 && ss.maxOverlap >= ss.overlapLimit)
+        throw Error("softSphereCoeffs: maxOverlap " + std::to_string(ss.maxOverlap) + " is not below overlapLimit "
+                    + std::to_string(ss.overlapLimit) + ": an impact at impactVelocity would stop the run; lower"
+                    " maxOverlap or raise overlapLimit");
     const Species& sp0 = s.species[0];
     const double m0 = sp0.density*sphereVolumeOfRadius(sp0.radius);
     if (normalLawByName(ss.normalLaw) == NormalLaw::hertz)

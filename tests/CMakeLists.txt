@@ -566,6 +566,9 @@ set_tests_properties(studies.smoke PROPERTIES LABELS study TIMEOUT 600 ENVIRONME
 # with the soft spheres' convergence to the hard spheres as they stiffen (about a minute).
 add_test(NAME studies.speedAccuracyQuick COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/studies/speedAccuracyQuick.sh)
 set_tests_properties(studies.speedAccuracyQuick PROPERTIES LABELS study TIMEOUT 900 ENVIRONMENT OMP_NUM_THREADS=1)
+# the bubbling-bed scene and the stability map, --quick (about 2 minutes on 2 cores)
+add_test(NAME studies.speedAccuracyBedQuick COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/studies/speedAccuracyBedQuick.sh)
+set_tests_properties(studies.speedAccuracyBedQuick PROPERTIES LABELS study TIMEOUT 900 ENVIRONMENT OMP_NUM_THREADS=1)
 # Documentation: every dictionary keyword the readers accept (solvers/, and the drag laws'
 # coefficient lists in dpmLib/src/) is documented in docs/user/*.md; the self test proves
 # that the check fails when a reader gains an undocumented keyword.

@@ -16,7 +16,13 @@ this bed, docs/validation.md):
   bubbleDiameter    the mean 2-D equivalent bubble diameter (bin/plotting's detector), m
   bubbleRise        the mean rise velocity of the bubbles tracked between write times, m/s
 Errors are relative (value/reference - 1), except voidProfile's; the uncertainty combines both
-standard errors.
+standard errors. A measure's standard error is the larger of the windows' scatter and, for the
+time series (pressure drop, its fluctuation, bed height, granular temperature, E_kin/E_tot), the
+series' own: sigma sqrt(2 tau/n) with Sokal's integrated autocorrelation time. Both miss variation
+slower than the 2.5-s record (the bed alternates between livelier and calmer spells over seconds:
+docs/validation.md), so a replica of the exact model, the same run with MINCO changed in its fifth
+digit (a new realization of the same physics), sets a floor: its difference from the exact model
+over sqrt(2), per measure.
 """
 import math
 import os
@@ -64,6 +70,23 @@ def bubbles(case, t0, t1):
     return (float(np.mean(sizes)) if sizes else math.nan, float(np.mean(rising)) if rising else math.nan)
 
 
+def series_standard_error(x):
+    """Standard error of the mean of a correlated series: sigma sqrt(2 tau/n), tau the integrated
+    autocorrelation time in samples (Sokal's window: the smallest M >= 5 tau(M))."""
+    y = np.asarray(x, dtype=float) - np.mean(x)
+    n = len(y)
+    if n < 4 or y.var() == 0:
+        return math.nan
+    f = np.fft.rfft(y, 2*n)
+    ac = np.fft.irfft(f*np.conj(f))[:n]/(np.arange(n, 0, -1)*y.var())
+    tau = 0.5
+    for m in range(1, n//2):
+        tau = 0.5 + ac[1:m + 1].sum()
+        if m >= 5*tau:
+            break
+    return float(y.std()*math.sqrt(2*max(tau, 0.5)/n))
+
+
 def measures(case, t0, t1, width, weight):
     """{measure: (mean over the windows, standard error)} of a case over [t0, t1]; voidProfile as
     (profile, per-layer standard errors)."""
@@ -89,22 +112,50 @@ def measures(case, t0, t1, width, weight):
         per['bubbleDiameter'].append(d)
         per['bubbleRise'].append(u)
     out = {m: (float(np.nanmean(v)), standard_error(v)) for m, v in per.items() if m != 'voidProfile'}
+    # the series' own correlation (Sokal) where it is larger than the windows' scatter
+    sel = (dp['time'] > t0) & (dp['time'] <= t1 + 1e-9)
+    p = dp['pressureDrop'][sel]
+    fsel = (fs['time'] > t0) & (fs['time'] <= t1 + 1e-9)
+    esel = (eb['time'] > t0) & (eb['time'] <= t1 + 1e-9)
+    ek = eb['Ekin'][esel]/(eb['Ekin'][esel] + eb['Erot'][esel] + eb['Epot'][esel])
+    sokal = {'dpToWeight': series_standard_error(p/weight),
+             'dpStd': 0.5*series_standard_error((p - p.mean())**2)/max(p.std(), 1e-300),   # se(s) = se(s^2)/(2 s)
+             'bedHeight': series_standard_error(fs['massCentre'][fsel]),
+             'granularTemp': series_standard_error(fs['theta'][fsel]), 'EkinToEtot': series_standard_error(ek)}
+    for m, u in sokal.items():
+        if math.isfinite(u):
+            out[m] = (out[m][0], max(out[m][1], u))
     profiles = np.array([p for p in per['voidProfile'] if p is not None])
     out['voidProfile'] = (profiles.mean(axis=0), profiles.std(axis=0, ddof=1)/math.sqrt(len(profiles))
                           if len(profiles) > 1 else np.full(NY, math.nan))
     return out
 
 
-def errors(ours, ref):
-    """{measure: (error, uncertainty)} of a point's measures against the reference's."""
+def realization_floor(a, b):
+    """{measure: floor} from two realizations of the same physics: |a - b|/sqrt(2) relative to a
+    (voidProfile: the RMS difference over sqrt(2))."""
+    out = {}
+    for m in MEASURES:
+        if m == 'voidProfile':
+            d = a[m][0] - b[m][0]
+            out[m] = float(np.sqrt(np.mean(d*d))/math.sqrt(2))
+        else:
+            out[m] = abs(a[m][0] - b[m][0])/abs(a[m][0])/math.sqrt(2)
+    return out
+
+
+def errors(ours, ref, floor=None):
+    """{measure: (error, uncertainty)} of a point's measures against the reference's; the uncertainty
+    at least the realization floor times sqrt(2) (two realizations differ by that much)."""
     out = {}
     for m in MEASURES:
         (v, u), (r, ur) = ours[m], ref[m]
         if m == 'voidProfile':
             d = v - r
-            out[m] = (float(np.sqrt(np.mean(d*d))), float(np.sqrt(np.mean(u*u + ur*ur))))
+            err, unc = float(np.sqrt(np.mean(d*d))), float(np.sqrt(np.mean(u*u + ur*ur)))
         else:
-            out[m] = (v/r - 1, math.hypot(u/r, v*ur/(r*r)))
+            err, unc = v/r - 1, math.hypot(u/r, v*ur/(r*r))
+        out[m] = (err, max(unc, math.sqrt(2)*(floor or {}).get(m, 0.0)))
     return out
 
 

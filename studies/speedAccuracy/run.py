@@ -37,7 +37,7 @@ P = 'constant/dpmProperties'
 # of a point (s, full run)
 PARTICLE_ONLY = ['hardSphere', 'hardSphere tc 1e-5', 'hardSphere tc 1e-4', 'hardSphere minco 1e-3', 'softSphere 4%',
                  'softSphere 1%', 'softSphere 0.25%']
-BED_CHOICES = ['hardSphere DT 5e-5', 'hardSphere', 'hardSphere DT 2e-4', 'hardSphere tc 1e-5', 'hardSphere minco 1e-3',
+BED_CHOICES = ['hardSphere DT 5e-5', 'hardSphere', 'hardSphere replica', 'hardSphere DT 2e-4', 'hardSphere tc 1e-5', 'hardSphere minco 1e-3',
                'hardSphere skin 1', 'frictionless (no rotation)', 'softSphere 4%', 'cell momentum', 'virtualDepth',
                'idealGas density']
 SCENES = {
@@ -68,6 +68,8 @@ CHOICES = {
     'hardSphere DT 5e-5': {'system/controlDict:deltaT': '5e-5'},
     'hardSphere DT 2e-4': {'system/controlDict:deltaT': '2e-4'},
     'hardSphere skin 1': {'neighbourList.skin': '1'},
+    # the same physics, another realization: MINCO in its fifth digit changes a few collisions early on
+    'hardSphere replica': {'collision.minco': '1.00001e-4'},
     'frictionless (no rotation)': {'collision.particleParticle.mu': '0', 'collision.particleWall.mu': '0'},
     'cell momentum': {'system/fvSolution:PIMPLE.faceMomentum': 'no'},
     'virtualDepth': {'coupling.voidFraction2D': 'virtualDepth'},
@@ -282,12 +284,15 @@ def bed_errors(points, quick):
         p['measures'] = {k: bubblingBed.scalar(v) for k, v in m.items()}
         p['_m'] = m
     ref = next((p for p in ran if p['choice'] == sc['reference']), None)
+    exact = {c: next((p for p in ran if p['choice'] == c), None) for c in ('hardSphere', 'hardSphere replica')}
+    floor = bubblingBed.realization_floor(exact['hardSphere']['_m'], exact['hardSphere replica']['_m']) \
+        if all(exact.values()) else {}
     for p in ran:
         if ref is None:
             p['errors'] = {}
             p['error'] = p['uncertainty'] = float('nan')
             continue
-        p['errors'] = {k: list(v) for k, v in bubblingBed.errors(p['_m'], ref['_m']).items()}
+        p['errors'] = {k: list(v) for k, v in bubblingBed.errors(p['_m'], ref['_m'], floor).items()}
         p['error'], p['uncertainty'] = p['errors']['dpStd']      # the headline of the common chart
     for p in ran:
         del p['_m']
@@ -325,6 +330,7 @@ def main():
         sys.exit(f'run.py: unknown {bad}; valid scenes: {list(SCENES)}; valid choices: {list(CHOICES)}')
     work = a.work or os.path.join(a.out, 'runs')
     os.makedirs(work, exist_ok=True)
+    os.makedirs(a.out, exist_ok=True)
     commit = subprocess.run(['git', '-C', repo, 'rev-parse', '--short', 'HEAD'], capture_output=True,
                             text=True).stdout.strip()
     todo = [(scene, choice) for scene in scenes

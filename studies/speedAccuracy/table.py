@@ -41,7 +41,7 @@ def flat_entries(choice, impact):
 
 
 def applicable(choice):
-    return all(':' not in k and not MATERIAL.match(k) for k in CHOICES[choice])
+    return 'replica' not in choice and all(':' not in k and not MATERIAL.match(k) for k in CHOICES[choice])
 
 
 def required(errors):
@@ -55,13 +55,15 @@ def scene_rows(points, scene):
     if exact is None:
         return []
     rows = []
+    replica = ran.get('hardSphere replica')
+    measured = lambda p: {k: (np.asarray(v[0]), np.asarray(v[1])) for k, v in p['measures'].items()}  # noqa: E731
+    floor = bubblingBed.realization_floor(measured(exact), measured(replica)) if scene == 'bubblingBed' and replica \
+        else {}
     for choice, p in ran.items():
         if not applicable(choice):
             continue
         if scene == 'bubblingBed':
-            m = {k: (np.asarray(v[0]), np.asarray(v[1])) for k, v in p['measures'].items()}
-            ref = {k: (np.asarray(v[0]), np.asarray(v[1])) for k, v in exact['measures'].items()}
-            errs = list(bubblingBed.errors(m, ref).values())
+            errs = list(bubblingBed.errors(measured(p), measured(exact), floor).values())
         else:
             errs = [(p['error'] - exact['error'], math.hypot(p['uncertainty'], exact['uncertainty']))]
         entries = [('particleModel', 'softSphere' if choice.startswith('softSphere') else 'hardSphere')]

@@ -276,6 +276,14 @@ case_test(hardSphereFoam.fixedBedLayers5mmCells tests/cases/fixedBed ok
 case_test(hardSphereFoam.closedColumnCellForm tests/cases/closedColumn ok
     --check "near(s['simulatedTime'], foam('system/controlDict', 'endTime'), 1e-12)"
     --check "less(s['maxMomentumExchangeRelativeError'], 1e-12)")
+# The same sphere with the face form (faceMomentum yes) in its closed box: adjustPhi once balanced
+# the fluxes with eps g in them and stopped with "Continuity error cannot be removed by adjusting
+# the outflow" in the first step (the speed-accuracy study's terminalVelocity scene); the slip
+# reaches the terminal velocity as with the cell form (same tolerance, same reason).
+case_test(hardSphereFoam.terminalVelocityFaceForm tests/cases/terminalVelocity ok
+    --set system/fvSolution PIMPLE/faceMomentum yes
+    --check "near(s['meanSlipVelocityZ'], s['terminalVelocity'], 1e-3)"
+    --check "less(s['maxMomentumExchangeRelativeError'], 1e-12)")
 # Bad input to the coupled solver (blockMesh lists: sed, which foamDictionary cannot reach).
 case_test(hardSphereFoam.unknownDragLaw tests/cases/fixedBed fail
     --set ${P} coupling/dragModel stokesDrag

@@ -16,6 +16,12 @@ then only a smoke check). Scenes and their references:
                 kinetic-theory test; later the gas clusters and the law fails)
   settlingBed   the settlingBed tutorial: the resting bed's mass centre against the exact hard-sphere
                 run of the same fill (the first choice, hardSphere)
+  terminalVelocity  tests/cases/terminalVelocity (hardSphereFoam, one 100 um sphere in still air, 0.25 s):
+                its slip against the Schiller-Naumann terminal velocity (eq. 2.37); uncertainty 5e-5 (the
+                approach exp(-t/tau) after 10 tau)
+  fixedBed      tests/cases/fixedBed (hardSphereFoam, a frozen random bed at 1 bar, 0.05 s): the pressure
+                drop against Ergun's for its cell layers in series (bedPressureDrop.dat's ergunFixedBed);
+                uncertainty 1e-4 (steady)
   bubblingBed   Table 3.1's base case (hardSphereFoam) continued from its developed state at 2 s with
                 each choice to 5 s, measured over 2.5-5 s in 0.5-s windows (bubblingBed.py: pressure
                 drop, its fluctuation and frequency, bed height, granular temperature, E_kin/E_tot,
@@ -48,6 +54,11 @@ SCENES = {
                         impact=0.3),
     'settlingBed': dict(tutorial='settlingBed', end=(0.3, 0.1), edits={}, impact=0.6, reference='hardSphere'),
     # from developed/2; the particle snapshots and the cloud are not needed (alpha every 0.025 s is)
+    'terminalVelocity': dict(tutorial='../tests/cases/terminalVelocity', end=(0.25, 0.05), edits={}, impact=0.6,
+                             mesh=True, application='hardSphereFoam', choices=['hardSphere', 'face momentum', 'hardSphere DT 1e-3', 'hardSphere DT 5e-3']),
+    'fixedBed': dict(tutorial='../tests/cases/fixedBed', end=(0.05, 0.01), edits={}, impact=0.6, mesh=True,
+                     application='hardSphereFoam',
+                     cells='(4 4 8)', choices=['hardSphere', 'coarse grid']),
     'bubblingBed': dict(tutorial='bubblingBed', developed=True, end=(5.0, 2.1), statistics=(2.5, 2.05),
                         edits={'diagnostics.particleOutput': 'no', 'diagnostics.cloud': 'no'}, impact=0.6,
                         choices=BED_CHOICES, reference='hardSphere DT 5e-5', limit=5400),
@@ -68,6 +79,10 @@ CHOICES = {
     'hardSphere DT 5e-5': {'system/controlDict:deltaT': '5e-5'},
     'hardSphere DT 2e-4': {'system/controlDict:deltaT': '2e-4'},
     'hardSphere skin 1': {'neighbourList.skin': '1'},
+    'hardSphere DT 1e-3': {'system/controlDict:deltaT': '1e-3'},
+    'hardSphere DT 5e-3': {'system/controlDict:deltaT': '5e-3'},
+    'face momentum': {'system/fvSolution:PIMPLE.faceMomentum': 'yes'},
+    'coarse grid': {'cells': '(2 2 4)'},                # blockMeshDict's block: cells of twice the size
     # the same physics, another realization: MINCO in its fifth digit changes a few collisions early on
     'hardSphere replica': {'collision.minco': '1.00001e-4'},
     'frictionless (no rotation)': {'collision.particleParticle.mu': '0', 'collision.particleWall.mu': '0'},
@@ -88,9 +103,16 @@ def foam_set(case, entry, value, file=P):
     raise RuntimeError(f'foamDictionary could not set {entry} in {case}/{file}')
 
 
-def prepare(case, sc, quick):
+def prepare(case, sc, quick, edits):
     """A scene that starts from the tutorial's developed state: copy it, continue from it, statistics and
-    averages from the scene's start, a write every 0.025 s (the bubbles' tracking); blockMesh."""
+    averages from the scene's start, a write every 0.025 s (the bubbles' tracking); blockMesh (after a
+    choice's cells, blockMeshDict's block as text) for every scene with a gas."""
+    if 'cells' in edits:
+        bm = os.path.join(case, 'system', 'blockMeshDict')
+        text = open(bm).read().replace(sc['cells'], edits['cells'])
+        open(bm, 'w').write(text)
+    if sc.get('mesh'):
+        subprocess.run(['blockMesh'], cwd=case, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     if not sc.get('developed'):
         return
     src = os.path.join(case, 'developed')
@@ -113,6 +135,8 @@ def command_of(sc, edits, end):
 
 
 def set_command(k, v):
+    if k == 'cells':
+        return f'(system/blockMeshDict: the block\'s cells {v}; blockMesh)'
     file, entry = k.split(':', 1) if ':' in k else (P, k)
     return f'foamDictionary -entry {entry} -set "{v}" {file}'
 
@@ -146,15 +170,16 @@ def run_point(scene, choice, quick, work, reuse=False):
                     cost=s['wallTime']/s['simulatedTime'])
     shutil.rmtree(case, ignore_errors=True)
     shutil.copytree(os.path.join(repo, 'tutorials', sc['tutorial']), case)
-    prepare(case, sc, quick)
+    prepare(case, sc, quick, edits)
     for k, v in edits.items():
-        foam_set(case, k, v)
+        if k != 'cells':
+            foam_set(case, k, v)
     foam_set(case, 'endTime', str(end), 'system/controlDict')
     limit = sc['limit'] if not quick else 600
     t0 = time.time()
     with open(os.path.join(case, 'log.foamRun'), 'w') as log:
         try:
-            rc = subprocess.run(['foamRun'], cwd=case, stdout=log, stderr=subprocess.STDOUT, timeout=limit,
+            rc = subprocess.run([sc.get('application', 'foamRun')], cwd=case, stdout=log, stderr=subprocess.STDOUT, timeout=limit,
                                 env=dict(os.environ, OMP_NUM_THREADS='1')).returncode
         except subprocess.TimeoutExpired:
             rc = None
@@ -195,12 +220,19 @@ def error_of(point, reference):
         tau = 2*2/((1 - e*e)*omega(T0))
         T_haff = T0/(1 + s['simulatedTime']/tau)**2
         return s['granularTemperatureEnd']/T_haff - 1, 1/math.sqrt(max(s['particleParticleCollisions'], 1))
+    if point['scene'] == 'terminalVelocity':
+        return s['meanSlipVelocityZ']/s['terminalVelocity'] - 1, 5e-5
+    if point['scene'] == 'fixedBed':
+        from bubblingBed import load_tableA1
+        dp = load_tableA1().series(os.path.join(point['case'], 'postProcessing', 'bedPressureDrop.dat'))
+        return dp['pressureDrop'][-1]/dp['ergunFixedBed'][-1] - 1, 1e-4
     if reference is None:
         return float('nan'), float('nan')
     return s['massCentreMean']/reference['summary']['massCentreMean'] - 1, 0.0
 
 
-SCENE_MEASURE = {'enskogGas': 'collisionFrequency', 'haffCooling': 'granularTemperature', 'settlingBed': 'massCentre'}
+SCENE_MEASURE = {'enskogGas': 'collisionFrequency', 'haffCooling': 'granularTemperature', 'settlingBed': 'massCentre',
+                 'terminalVelocity': 'slipVelocity', 'fixedBed': 'pressureDrop'}
 
 
 def pareto(points):
@@ -245,8 +277,12 @@ def figure(path, points):
     scenes = [s for s in SCENES if s != 'bubblingBed' and any(p['scene'] == s for p in points)]
     if not scenes:
         return
-    fig, axes = plt.subplots(1, len(scenes), figsize=(5.2*len(scenes), 4.4), squeeze=False)
-    for ax, scene in zip(axes[0], scenes):
+    cols = min(3, len(scenes))
+    rows = (len(scenes) + cols - 1)//cols
+    fig, axes = plt.subplots(rows, cols, figsize=(5.2*cols, 4.4*rows), squeeze=False)
+    for ax in axes.flat[len(scenes):]:
+        ax.axis('off')
+    for ax, scene in zip(axes.flat, scenes):
         panel(ax, [p for p in points if p['scene'] == scene and p['status'] == 'ran'],
               [(p['choice'], p['status']) for p in points if p['scene'] == scene and p['status'] != 'ran'], scene)
     fig.tight_layout()

@@ -26,9 +26,26 @@
         )
     );
 
+    // A closed box: as the cell form (and DPMFoam), adjustPhi balances the boundary fluxes of
+    // the velocity alone and the body forces come after it; with eps g in them the floor and
+    // the lid carry alphaf rAUf g.Sf, unequal where eps differs, and adjustPhi stopped with
+    // "Continuity error cannot be removed by adjusting the outflow" (found by the
+    // speed-accuracy study's terminalVelocity scene). With an open boundary the flux is
+    // summed as before (the same rounding, the same runs).
     if (p.needReference())
     {
+        phiHbyA = rAUf*(alphaf0*phi.oldTime()/runTime.deltaT() + fvc::flux(UEqn.H()));
+        // and, as constrainHbyA does for the cell form, the velocity's own flux on the
+        // patches that fix it (the walls: zero)
+        forAll(phiHbyA.boundaryField(), patchi)
+        {
+            if (!U.boundaryField()[patchi].assignable())
+            {
+                phiHbyA.boundaryFieldRef()[patchi] = U.boundaryField()[patchi] & mesh.Sf().boundaryField()[patchi];
+            }
+        }
         adjustPhi(phiHbyA, U, p);
+        phiHbyA += rAUf*(dragKUpf*mesh.magSf()/rhof + alphaf*(g & mesh.Sf()));
     }
 
     constrainPressure(p, U, phiHbyA, Dp);

@@ -276,6 +276,13 @@ case_test(hardSphereFoam.fixedBedLayers5mmCells tests/cases/fixedBed ok
 case_test(hardSphereFoam.closedColumnCellForm tests/cases/closedColumn ok
     --check "near(s['simulatedTime'], foam('system/controlDict', 'endTime'), 1e-12)"
     --check "less(s['maxMomentumExchangeRelativeError'], 1e-12)")
+# A steady riser's hold-up against mass conservation (issue 15; cases/steadyRiser): the riser
+# study's particles, feed, gas and drain in a 2 x 30 cm column, 1.2 s: the count is initial + fed -
+# drained at every snapshot exactly, the outflow equals the inflow over 0.6-1.2 s within counting
+# noise (measured 778 against 773), and the hold-up equals the feed rate times the mean residence
+# time (Little's law) within 5% (measured 440.2 against 439.5 particles).
+add_test(NAME hardSphereFoam.steadyRiser COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/steadyRiser/steadyRiser.sh)
+set_tests_properties(hardSphereFoam.steadyRiser PROPERTIES LABELS case ENVIRONMENT OMP_NUM_THREADS=1)
 # The same sphere with the face form (faceMomentum yes) in its closed box: adjustPhi once balanced
 # the fluxes with eps g in them and stopped with "Continuity error cannot be removed by adjusting
 # the outflow" in the first step (the speed-accuracy study's terminalVelocity scene); the slip

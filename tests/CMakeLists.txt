@@ -333,6 +333,21 @@ case_test(hardSphereFoam.particleFluxFirstSteps bubblingBed ok --args 0.01
     --check "s['particlesOut'] > 20 and s['particlesIn'] > 10"
     --check "less(s['maxMomentumExchangeRelativeError'], 1e-12)"
     --check "less(s['energy_maxClosureError'], 1e-10)")
+# The same rules by patch (hardSphereFoam: the box face the patch lies on): the same run, the
+# counts of the face form (56 out, 36 in: deterministic); the walls patch covers two faces, and
+# a patch the mesh lacks is named with the mesh's patches.
+case_test(hardSphereFoam.particleFluxByPatch bubblingBed ok --args 0.01
+    --set system/controlDict writeInterval 0.005
+    --set ${P} coupling/statisticsStartTime 0
+    --set system/controlDict functions/average/timeStart 0
+    --set ${P} particleFlux "{ interval 2e-3@SEMI@ floor { type drain@SEMI@ patch inlet@SEMI@ zone 1@SEMI@ } top { type feed@SEMI@ patch outlet@SEMI@ zone 3@SEMI@ massFlux 20@SEMI@ velocity (0 -0.5 0)@SEMI@ depth 9.49e-4@SEMI@ } }"
+    --check "s['particlesOut'] == 56 and s['particlesIn'] == 36")
+case_test(hardSphereFoam.particleFluxPatchOnTwoFaces bubblingBed fail --args 0.01
+    --set ${P} particleFlux "{ side { type drain@SEMI@ patch walls@SEMI@ } }"
+    --log "patch walls in .* does not lie on one face of the mesh's box")
+case_test(hardSphereFoam.particleFluxUnknownPatch bubblingBed fail --args 0.01
+    --set ${P} particleFlux "{ side { type drain@SEMI@ patch top@SEMI@ } }"
+    --log "patch top in .* is not a patch of the mesh" --log "outlet")
 case_test(hardSphereFoam.bubblingBedFirstSteps bubblingBed ok --args 0.01
     --set system/controlDict writeInterval 0.005
     # statistics from the start (the tutorial's start at 2 s, the developed bed)

@@ -208,7 +208,8 @@ dpm::Settings Foam::dpmDictionary::readSettings
     const vector& g,
     scalar deltaT,
     const wordList& extraKeywords,
-    DomainFrom domainFrom
+    DomainFrom domainFrom,
+    const polyMesh* mesh
 )
 {
     if (domainFrom == DomainFrom::mesh && dict.found("domain"))
@@ -267,7 +268,7 @@ dpm::Settings Foam::dpmDictionary::readSettings
         s.tcContactDuration = readInRange(tc, "contactDuration", 0, GREAT, 0, true);
     }
     readNeighbourList(dict.subOrEmptyDict("neighbourList"), s);
-    if (dict.found("particleFlux")) readParticleFlux(dict.subDict("particleFlux"), s);
+    if (dict.found("particleFlux")) readParticleFlux(dict.subDict("particleFlux"), s, mesh);
     s.gravity = toArray(g);
     const vector aExternal = dict.getOrDefault<vector>("externalAcceleration", Zero);
     checkAcceleration(aExternal, "externalAcceleration", dict.name());

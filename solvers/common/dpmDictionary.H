@@ -15,6 +15,7 @@ SourceFiles
 #define dpmDictionary_H
 
 #include "dictionary.H"
+#include "polyMesh.H"
 #include "vector.H"
 #include "wordList.H"
 
@@ -50,8 +51,9 @@ void checkTimeStep(const dpm::Settings& settings);
 //- Fatal IO error if `dict` holds a keyword not in `allowed`.
 void checkKeywords(const dictionary& dict, const wordList& allowed);
 //- particleFlux: the drains and feeds on the faces of the box (fluxDictionary.C); the
-//  ranges are checked by dpm::FluxRules when the simulation is made.
-void readParticleFlux(const dictionary& dict, dpm::Settings& s);
+//  ranges are checked by dpm::FluxRules when the simulation is made. With a mesh (hardSphereFoam)
+//  a rule may name a patch instead of a face: the face of the box the patch lies on.
+void readParticleFlux(const dictionary& dict, dpm::Settings& s, const polyMesh* mesh = nullptr);
 
 //- Where the particles' box comes from: the domain entry (dpmRun), or the mesh
 //  (hardSphereFoam, which refuses a domain entry: the caller sets the domain).
@@ -65,7 +67,8 @@ dpm::Settings readSettings
     const vector& g,
     scalar deltaT,
     const wordList& extraKeywords = wordList(),
-    DomainFrom domainFrom = DomainFrom::dictionary
+    DomainFrom domainFrom = DomainFrom::dictionary,
+    const polyMesh* mesh = nullptr
 );
 
 //- progressInterval in dpmProperties: wall seconds between progress lines (default 10).

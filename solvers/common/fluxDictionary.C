@@ -1,6 +1,7 @@
 // Reading particleFlux of constant/dpmProperties: particle drains and feeds on the faces of the box.
 #include "dpmDictionary.H"
 #include "Switch.H"
+#include "SubField.H"
 
 namespace Foam
 {
@@ -23,10 +24,46 @@ std::pair<int, bool> readFace(const dictionary& rule, int dimension)
     return {0, false};
 }
 
+//- The face of the mesh's bounding box a patch lies on (every face of it normal to one axis, at
+//  the box's bound); a fatal IO error naming the patches, or saying where the patch lies, otherwise.
+std::pair<int, bool> patchFace(const dictionary& rule, const polyMesh& mesh, int dimension)
+{
+    const word name = rule.get<word>("patch");
+    const label patchi = mesh.boundaryMesh().findPatchID(name);
+    if (patchi < 0)
+    {
+        FatalIOErrorInFunction(rule)
+            << "patch " << name << " in " << rule.name() << " is not a patch of the mesh; its patches: "
+            << mesh.boundaryMesh().names() << exit(FatalIOError);
+    }
+    const polyPatch& pp = mesh.boundaryMesh()[patchi];
+    const boundBox& box = mesh.bounds();
+    const scalar tol = 1e-9*mag(box.span());
+    for (int axis = 0; axis < dimension && pp.size(); ++axis)
+    {
+        for (const bool hi : {false, true})
+        {
+            const scalar bound = hi ? box.max()[axis] : box.min()[axis];
+            bool on = true;
+            forAll(pp, facei)
+            {
+                const vector n = pp.faceNormals()[facei];
+                on = on && mag(pp.faceCentres()[facei][axis] - bound) <= tol && mag(mag(n[axis]) - 1) <= 1e-9;
+            }
+            if (on) return {axis, hi};
+        }
+    }
+    FatalIOErrorInFunction(rule)
+        << "patch " << name << " in " << rule.name() << " does not lie on one face of the mesh's box "
+        << box << " (particle feeds and drains act on the box's faces: give the face, xMin ... "
+        << (dimension == 3 ? "zMax" : "yMax") << ", or a patch that covers part of one)" << exit(FatalIOError);
+    return {0, false};
+}
+
 } // End anonymous namespace
 
 
-void dpmDictionary::readParticleFlux(const dictionary& dict, dpm::Settings& s)
+void dpmDictionary::readParticleFlux(const dictionary& dict, dpm::Settings& s, const polyMesh* mesh)
 {
     s.fluxInterval = dict.getOrDefault<scalar>("interval", 0);
     if (!(s.fluxInterval >= 0 && s.fluxInterval < GREAT))
@@ -49,9 +86,22 @@ void dpmDictionary::readParticleFlux(const dictionary& dict, dpm::Settings& s)
                 << " through the face) and drain (particles leave through it)" << exit(FatalIOError);
         }
         r.feed = type == "feed";
-        checkKeywords(rule, r.feed ? wordList({"type", "face", "zone", "species", "massFlux", "velocity", "depth", "seed"})
-                                   : wordList({"type", "face", "zone"}));
-        std::tie(r.axis, r.hi) = readFace(rule, s.domain.dimension);
+        checkKeywords(rule, r.feed ? wordList({"type", "face", "patch", "zone", "species", "massFlux", "velocity", "depth", "seed"})
+                                   : wordList({"type", "face", "patch", "zone"}));
+        if (rule.found("patch") == rule.found("face"))
+        {
+            FatalIOErrorInFunction(rule)
+                << rule.name() << " needs one of face (xMin ... zMax) and patch (hardSphereFoam: a patch on one"
+                << " face of the box)" << exit(FatalIOError);
+        }
+        if (rule.found("patch") && !mesh)
+        {
+            FatalIOErrorInFunction(rule)
+                << "patch in " << rule.name() << ": dpmRun has no mesh; give the face of the box (xMin ... zMax)"
+                << exit(FatalIOError);
+        }
+        std::tie(r.axis, r.hi) = rule.found("patch") ? patchFace(rule, *mesh, s.domain.dimension)
+                                                     : readFace(rule, s.domain.dimension);
         r.zone = rule.getOrDefault<scalar>("zone", r.feed ? 3 : 2);
         if (r.feed)
         {

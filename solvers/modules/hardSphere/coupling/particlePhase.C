@@ -19,7 +19,7 @@ particlePhase<D>::particlePhase(const fvMesh& mesh, const IOdictionary& props, c
     coupling_(coupling),
     settings_(dpmDictionary::readSettings
     (
-        props, g, mesh.time().deltaTValue(), {"coupling"}, dpmDictionary::DomainFrom::mesh
+        props, g, mesh.time().deltaTValue(), {"coupling"}, dpmDictionary::DomainFrom::mesh, &mesh
     )),
     grid_(meshGrid<D>(mesh))
 {

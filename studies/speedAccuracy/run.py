@@ -44,7 +44,7 @@ P = 'constant/dpmProperties'
 PARTICLE_ONLY = ['hardSphere', 'hardSphere tc 1e-5', 'hardSphere tc 1e-4', 'hardSphere minco 1e-3', 'softSphere 4%',
                  'softSphere 1%', 'softSphere 0.25%']
 BED_CHOICES = ['hardSphere DT 5e-5', 'hardSphere', 'hardSphere replica', 'hardSphere DT 2e-4', 'hardSphere tc 1e-5', 'hardSphere minco 1e-3',
-               'hardSphere skin 1', 'frictionless (no rotation)', 'softSphere 4%', 'cell momentum', 'virtualDepth',
+               'hardSphere skin 1', 'frictionless (no rotation)', 'softSphere 4%', 'softSphere 4% at 1.5 m/s', 'cell momentum', 'virtualDepth',
                'idealGas density']
 SCENES = {
     'enskogGas': dict(tutorial='granularGas', end=(0.2, 0.02), edits={}, impact=0.3),
@@ -76,6 +76,8 @@ CHOICES = {
     'softSphere 4%': {'particleModel': SOFT, 'softSphereCoeffs': '{ maxOverlap 0.04; impactVelocity IMPACT; }'},
     'softSphere 1%': {'particleModel': SOFT, 'softSphereCoeffs': '{ maxOverlap 0.01; impactVelocity IMPACT; }'},
     'softSphere 0.25%': {'particleModel': SOFT, 'softSphereCoeffs': '{ maxOverlap 0.0025; impactVelocity IMPACT; }'},
+    # the bubbling bed's impacts reach 1.6 m/s: at the scene's 0.6 m/s 4% overlap grows past 10%
+    'softSphere 4% at 1.5 m/s': {'particleModel': SOFT, 'softSphereCoeffs': '{ maxOverlap 0.04; impactVelocity 1.5; }'},
     'hardSphere DT 5e-5': {'system/controlDict:deltaT': '5e-5'},
     'hardSphere DT 2e-4': {'system/controlDict:deltaT': '2e-4'},
     'hardSphere skin 1': {'neighbourList.skin': '1'},

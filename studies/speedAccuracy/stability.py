@@ -126,14 +126,16 @@ def figure(path, points):
             ax.scatter([q['x'] for q in sel], [q['y'] if q['y'] > 0 else 3e-6 for q in sel], marker=m, c=c, s=70,
                        label={'ran': 'ran, checks pass', 'stopped': 'clear stop', 'silent': 'silent bad result'}[st])
         for q in pts:
+            at = (q['x'], q['y'] if q['y'] > 0 else 3e-6)
             if q['status'] != 'ran':
-                ax.annotate(q['message'][:38], (q['x'], q['y'] if q['y'] > 0 else 3e-6), fontsize=5,
-                            xytext=(4, -8), textcoords='offset points')
+                ax.annotate(q['message'][:38], at, fontsize=5, xytext=(4, -8), textcoords='offset points')
+            else:                                           # what it cost: wall s per simulated s
+                ax.annotate(f"{q['cost']:.3g}", at, fontsize=6, xytext=(4, 3), textcoords='offset points')
         ax.set_xscale('log' if plane != 'hardSphere' else 'linear')
         ax.set_yscale('log')
         ax.set_xlabel(AXES[plane][0])
         ax.set_ylabel(AXES[plane][1])
-        ax.set_title(plane)
+        ax.set_title(f'{plane} (numbers: wall s per simulated s)', fontsize=9)
         ax.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(path, dpi=110)

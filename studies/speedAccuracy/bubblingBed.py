@@ -20,9 +20,9 @@ standard errors. A measure's standard error is the larger of the windows' scatte
 time series (pressure drop, its fluctuation, bed height, granular temperature, E_kin/E_tot), the
 series' own: sigma sqrt(2 tau/n) with Sokal's integrated autocorrelation time. Both miss variation
 slower than the 2.5-s record (the bed alternates between livelier and calmer spells over seconds:
-docs/validation.md), so a replica of the exact model, the same run with MINCO changed in its fifth
-digit (a new realization of the same physics), sets a floor: its difference from the exact model
-over sqrt(2), per measure.
+docs/validation.md), so the exact model at the tutorial's DT continued to 10 s (run.py's
+bubblingBed-hardSphere_long) sets a floor: the scatter of each measure between its three 2.5-s
+windows (2.5-5, 5-7.5, 7.5-10 s), times sqrt(2) for a difference of two windows.
 """
 import math
 import os
@@ -131,22 +131,23 @@ def measures(case, t0, t1, width, weight):
     return out
 
 
-def realization_floor(a, b):
-    """{measure: floor} from two realizations of the same physics: |a - b|/sqrt(2) relative to a
-    (voidProfile: the RMS difference over sqrt(2))."""
+def window_floor(windows):
+    """{measure: floor}: the scatter of one measure between windows of the same length of one long
+    run (a list of measures() dicts), the standard deviation relative to the mean (voidProfile: the
+    RMS over the layers of the standard deviation)."""
     out = {}
     for m in MEASURES:
+        v = np.array([w[m][0] for w in windows])
         if m == 'voidProfile':
-            d = a[m][0] - b[m][0]
-            out[m] = float(np.sqrt(np.mean(d*d))/math.sqrt(2))
+            out[m] = float(np.sqrt(np.mean(v.std(axis=0, ddof=1)**2)))
         else:
-            out[m] = abs(a[m][0] - b[m][0])/abs(a[m][0])/math.sqrt(2)
+            out[m] = float(np.nanstd(v, ddof=1)/abs(np.nanmean(v)))
     return out
 
 
 def errors(ours, ref, floor=None):
     """{measure: (error, uncertainty)} of a point's measures against the reference's; the uncertainty
-    at least the realization floor times sqrt(2) (two realizations differ by that much)."""
+    at least the window floor times sqrt(2) (two windows of the same physics differ by that much)."""
     out = {}
     for m in MEASURES:
         (v, u), (r, ur) = ours[m], ref[m]

@@ -43,7 +43,7 @@ P = 'constant/dpmProperties'
 # of a point (s, full run)
 PARTICLE_ONLY = ['hardSphere', 'hardSphere tc 1e-5', 'hardSphere tc 1e-4', 'hardSphere minco 1e-3', 'softSphere 4%',
                  'softSphere 1%', 'softSphere 0.25%']
-BED_CHOICES = ['hardSphere DT 5e-5', 'hardSphere', 'hardSphere replica', 'hardSphere DT 2e-4', 'hardSphere tc 1e-5', 'hardSphere minco 1e-3',
+BED_CHOICES = ['hardSphere DT 5e-5', 'hardSphere', 'hardSphere DT 2e-4', 'hardSphere tc 1e-5', 'hardSphere minco 1e-3',
                'hardSphere skin 1', 'frictionless (no rotation)', 'softSphere 4%', 'softSphere 4% at 1.5 m/s', 'cell momentum', 'virtualDepth',
                'idealGas density']
 SCENES = {
@@ -85,8 +85,6 @@ CHOICES = {
     'hardSphere DT 5e-3': {'system/controlDict:deltaT': '5e-3'},
     'face momentum': {'system/fvSolution:PIMPLE.faceMomentum': 'yes'},
     'coarse grid': {'cells': '(2 2 4)'},                # blockMeshDict's block: cells of twice the size
-    # the same physics, another realization: MINCO in its fifth digit changes a few collisions early on
-    'hardSphere replica': {'collision.minco': '1.00001e-4'},
     'frictionless (no rotation)': {'collision.particleParticle.mu': '0', 'collision.particleWall.mu': '0'},
     'cell momentum': {'system/fvSolution:PIMPLE.faceMomentum': 'no'},
     'virtualDepth': {'coupling.voidFraction2D': 'virtualDepth'},
@@ -311,7 +309,18 @@ def bed_figure(path, points):
     fig.savefig(path, dpi=100)
 
 
-def bed_errors(points, quick):
+def long_floor(work, ran, quick):
+    """The window floor (bubblingBed.window_floor) from the exact model continued to 10 s, if it ran:
+    cp -r WORK/bubblingBed-hardSphere WORK/bubblingBed-hardSphere_long; endTime 10; foamRun."""
+    long = os.path.join(work, 'bubblingBed-hardSphere_long')
+    exact = next((p for p in ran if p['choice'] == 'hardSphere'), None)
+    if quick or exact is None or not finished(long):
+        return {}
+    w = exact['summary']['buoyantWeightPerArea']
+    return bubblingBed.window_floor([bubblingBed.measures(long, a, a + 2.5, 0.5, w) for a in (2.5, 5.0, 7.5)])
+
+
+def bed_errors(points, quick, work):
     """The bubbling bed's measures of every point that ran, and their errors against the reference's."""
     sc = SCENES['bubblingBed']
     t0, t1 = sc['statistics'][1 if quick else 0], sc['end'][1 if quick else 0]
@@ -322,9 +331,7 @@ def bed_errors(points, quick):
         p['measures'] = {k: bubblingBed.scalar(v) for k, v in m.items()}
         p['_m'] = m
     ref = next((p for p in ran if p['choice'] == sc['reference']), None)
-    exact = {c: next((p for p in ran if p['choice'] == c), None) for c in ('hardSphere', 'hardSphere replica')}
-    floor = bubblingBed.realization_floor(exact['hardSphere']['_m'], exact['hardSphere replica']['_m']) \
-        if all(exact.values()) else {}
+    floor = long_floor(work, ran, quick)
     for p in ran:
         if ref is None:
             p['errors'] = {}
@@ -334,11 +341,12 @@ def bed_errors(points, quick):
         p['error'], p['uncertainty'] = p['errors']['dpStd']      # the headline of the common chart
     for p in ran:
         del p['_m']
+    return floor
 
 
-def write_tables(out, points, commit, quick):
-    json.dump({'quick': quick, 'commit': commit, 'points': points}, open(os.path.join(out, 'speedAccuracy.json'), 'w'),
-              indent=1)
+def write_tables(out, points, commit, quick, floor):
+    json.dump({'quick': quick, 'commit': commit, 'bedWindowFloor': floor, 'points': points},
+              open(os.path.join(out, 'speedAccuracy.json'), 'w'), indent=1)
     with open(os.path.join(out, 'speedAccuracy.csv'), 'w', newline='') as fh:
         w = csv.writer(fh)
         w.writerow(['scene', 'measure', 'choice', 'status', 'wallSecondsPerSimulatedSecond', 'error', 'uncertainty',
@@ -389,14 +397,13 @@ def main():
         for p in points:
             if p['scene'] == scene and p['status'] == 'ran':
                 p['error'], p['uncertainty'] = error_of(p, ref)
-    if 'bubblingBed' in scenes:
-        bed_errors(points, a.quick)
+    floor = bed_errors(points, a.quick, work) if 'bubblingBed' in scenes else {}
     for p in points:
         p['commit'] = commit
         if p['status'] == 'ran':
             print(f"{p['scene']:12s} {p['choice']:26s} {p['cost']:10.4g} wall s/s  error {p['error']:+.4g} +- "
                   f"{p['uncertainty']:.2g}")
-    write_tables(a.out, points, commit, a.quick)
+    write_tables(a.out, points, commit, a.quick, floor)
     figure(os.path.join(a.out, 'speedAccuracy.png'), points)
     if 'bubblingBed' in scenes:
         bed_figure(os.path.join(a.out, 'speedAccuracyBubblingBed.png'), points)

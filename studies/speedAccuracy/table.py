@@ -41,7 +41,7 @@ def flat_entries(choice, impact):
 
 
 def applicable(choice):
-    return 'replica' not in choice and all(':' not in k and not MATERIAL.match(k) for k in CHOICES[choice])
+    return all(':' not in k and not MATERIAL.match(k) for k in CHOICES[choice])
 
 
 def required(errors):
@@ -49,16 +49,13 @@ def required(errors):
     return max([abs(e) if abs(e) > 2*(u if math.isfinite(u) else 0) else 0.0 for e, u in errors] or [0.0])
 
 
-def scene_rows(points, scene):
+def scene_rows(points, scene, floor):
     ran = {p['choice']: p for p in points if p['scene'] == scene and p['status'] == 'ran'}
     exact = ran.get('hardSphere')
     if exact is None:
         return []
     rows = []
-    replica = ran.get('hardSphere replica')
     measured = lambda p: {k: (np.asarray(v[0]), np.asarray(v[1])) for k, v in p['measures'].items()}  # noqa: E731
-    floor = bubblingBed.realization_floor(measured(exact), measured(replica)) if scene == 'bubblingBed' and replica \
-        else {}
     for choice, p in ran.items():
         if not applicable(choice):
             continue
@@ -82,7 +79,7 @@ def main():
         d = json.load(open(path))
         commits.append(d.get('commit', '?'))
         for scene in {p['scene'] for p in d['points']}:
-            scenes[scene] = scene_rows(d['points'], scene)
+            scenes[scene] = scene_rows(d['points'], scene, d.get('bedWindowFloor') or {})
     with open(a.out, 'w') as fh:
         fh.write('# particleModel auto: measured choices per reference scene (studies/speedAccuracy/table.py from '
                  + ', '.join(os.path.relpath(p, os.path.dirname(os.path.abspath(a.out))) for p in a.json)

@@ -1,11 +1,11 @@
 #!/usr/bin/python3
 """Speed against accuracy (issue 13), particle-only scenes: every scene x model choice run as a copy
-of a tutorial with foamRun, its cost (wall s per simulated s, summary.json) against its error on a
+of a tutorial with foamRun, its cost (CPU s per simulated s on one thread: the log's ExecutionTime, the wall time of a quiet core; the wall time beside it) against its error on a
 known answer, and what the code reported when a choice failed.
 
 Usage: run.py [--quick] [--scenes a,b] [--choices x,y] [--out DIR]
 Writes DIR/speedAccuracy.json and .csv (every point with its settings, the command and the commit)
-and DIR/speedAccuracy.png (per scene: wall s per simulated s against |error|, log axes, error bars,
+and DIR/speedAccuracy.png (per scene: CPU s per simulated s against |error|, log axes, error bars,
 the Pareto front). --quick: short runs (the harness end to end in about a minute; the numbers are
 then only a smoke check). Scenes and their references:
   enskogGas     the granularGas tutorial (elastic disks, phi 0.5): collision frequency per particle
@@ -141,6 +141,17 @@ def set_command(k, v):
     return f'foamDictionary -entry {entry} -set "{v}" {file}'
 
 
+def cpu_seconds(case):
+    """The run's CPU time, the log's last ExecutionTime (one thread: the wall time of a quiet core, and
+    unlike the wall time not inflated when more runs than cores share the machine)."""
+    last = None
+    with open(os.path.join(case, 'log.foamRun')) as fh:
+        for line in fh:
+            if line.startswith('ExecutionTime'):
+                last = line
+    return float(last.split()[2]) if last else float('nan')
+
+
 def finished(case):
     """A case that an earlier study run completed (its log ends with End and its summary exists)."""
     log = os.path.join(case, 'log.foamRun')
@@ -167,7 +178,7 @@ def run_point(scene, choice, quick, work, reuse=False):
         return dict(scene=scene, choice=choice, edits=edits, endTime=end, exitCode=0, seconds=s['wallTime'],
                     case=case, command=command_of(sc, edits, end), status='ran', reused=True,
                     summary={k: s[k] for k in s if not isinstance(s[k], (dict, list))},
-                    cost=s['wallTime']/s['simulatedTime'])
+                    cost=cpu_seconds(case)/s['simulatedTime'], wallCost=s['wallTime']/s['simulatedTime'])
     shutil.rmtree(case, ignore_errors=True)
     shutil.copytree(os.path.join(repo, 'tutorials', sc['tutorial']), case)
     prepare(case, sc, quick, edits)
@@ -195,7 +206,7 @@ def run_point(scene, choice, quick, work, reuse=False):
         return point
     s = json.load(open(os.path.join(case, 'postProcessing', 'summary.json')))
     point.update(status='ran', summary={k: s[k] for k in s if not isinstance(s[k], (dict, list))},
-                 cost=s['wallTime']/s['simulatedTime'])
+                 cost=cpu_seconds(case)/s['simulatedTime'], wallCost=s['wallTime']/s['simulatedTime'])
     return point
 
 
@@ -266,7 +277,7 @@ def panel(ax, rows, stopped, title, xlabel='|error| (relative)'):
     ax.set_xscale('log')
     ax.set_yscale('log')
     ax.set_xlabel(xlabel)
-    ax.set_ylabel('wall s per simulated s')
+    ax.set_ylabel('CPU s per simulated s (one thread)')
     ax.set_title(title, fontsize=9)
 
 
@@ -349,14 +360,14 @@ def write_tables(out, points, commit, quick, floor):
               open(os.path.join(out, 'speedAccuracy.json'), 'w'), indent=1)
     with open(os.path.join(out, 'speedAccuracy.csv'), 'w', newline='') as fh:
         w = csv.writer(fh)
-        w.writerow(['scene', 'measure', 'choice', 'status', 'wallSecondsPerSimulatedSecond', 'error', 'uncertainty',
-                    'message', 'commit', 'command'])
+        w.writerow(['scene', 'measure', 'choice', 'status', 'cpuSecondsPerSimulatedSecond', 'wallSecondsPerSimulatedSecond',
+                    'error', 'uncertainty', 'message', 'commit', 'command'])
         for p in points:
             rows = sorted(p['errors'].items()) if p.get('errors') else [(SCENE_MEASURE.get(p['scene'], ''),
                                                                          (p.get('error', ''), p.get('uncertainty', '')))]
             for measure, (e, u) in rows:
-                w.writerow([p['scene'], measure, p['choice'], p['status'], p.get('cost', ''), e, u, p.get('message', ''),
-                            commit, p['command']])
+                w.writerow([p['scene'], measure, p['choice'], p['status'], p.get('cost', ''), p.get('wallCost', ''), e, u,
+                            p.get('message', ''), commit, p['command']])
 
 
 def main():
@@ -384,7 +395,7 @@ def main():
 
     def one(sc_ch):
         p = run_point(*sc_ch, a.quick, work, a.reuse)
-        print(f"{p['scene']:12s} {p['choice']:26s} " + (f"{p['cost']:10.4g} wall s/s" if p['status'] == 'ran' else
+        print(f"{p['scene']:12s} {p['choice']:26s} " + (f"{p['cost']:10.4g} CPU s/s" if p['status'] == 'ran' else
               f"{p['status']}: {p['message'][:90]}"), flush=True)
         return p
     with ThreadPoolExecutor(max_workers=max(a.jobs, 1)) as pool:
@@ -401,7 +412,7 @@ def main():
     for p in points:
         p['commit'] = commit
         if p['status'] == 'ran':
-            print(f"{p['scene']:12s} {p['choice']:26s} {p['cost']:10.4g} wall s/s  error {p['error']:+.4g} +- "
+            print(f"{p['scene']:12s} {p['choice']:26s} {p['cost']:10.4g} CPU s/s  error {p['error']:+.4g} +- "
                   f"{p['uncertainty']:.2g}")
     write_tables(a.out, points, commit, a.quick, floor)
     figure(os.path.join(a.out, 'speedAccuracy.png'), points)

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
-"""Speed against accuracy (issue 13), particle-only scenes: every scene x model choice run as a copy
-of a tutorial with foamRun, its cost (CPU s per simulated s on one thread: the log's ExecutionTime, the wall time of a quiet core; the wall time beside it) against its error on a
-known answer, and what the code reported when a choice failed.
+"""Speed against accuracy (issue 13): every scene x model choice run as a copy of a tutorial (or a test
+case) with foamRun, its cost (CPU s per simulated s on one thread: the log's ExecutionTime, the wall
+time of a quiet core; the wall time beside it) against its error on a known answer, and what the code
+reported when a choice failed.
 
 Usage: run.py [--quick] [--scenes a,b] [--choices x,y] [--out DIR]
 Writes DIR/speedAccuracy.json and .csv (every point with its settings, the command and the commit)

@@ -13,7 +13,7 @@ Planes:
                a collision is elastic), where inelastic collapse stops a run; checks: the budget
                closes to 1e-9, the bed packs
   gas          the bubbling bed (tutorials/bubblingBed from the fill, 0.05 s; quick 0.01 s): DT x cell
-               size (10 x 20, 20 x 40, 40 x 80 cells), against the gas Courant number u DT/dx and the cell-to-particle ratio; checks:
+               size (10 x 20 to 80 x 160 cells), against the gas Courant number u DT/dx and the cell-to-particle ratio; checks:
                the momentum exchange stays exact (1e-10) and the pressure drop is finite, positive and
                below 5 buoyant weights (the fill starts as a fixed bed at 3 u_mf, about 2-3 weights)
 Writes DIR/stabilityMap.json, .csv and .png.
@@ -43,8 +43,8 @@ def plane_points(plane, quick):
                 pts.append((e, minco, 'settlingBed', {'collision.particleParticle.e': str(e),
                             'collision.particleWall.e': str(e), 'collision.minco': str(minco)}, 0.1 if quick else 0.3))
     elif plane == 'gas':
-        for dt in ([1e-4, 1e-3] if quick else [5e-5, 1e-4, 2e-4, 5e-4, 1e-3]):
-            for nx in ([20] if quick else [10, 20, 40]):
+        for dt in ([1e-4, 1e-3] if quick else [1e-4, 5e-4, 1e-3, 2e-3, 5e-3, 1e-2]):
+            for nx in ([20] if quick else [10, 20, 40, 80]):
                 pts.append((dt, 0.2/nx, 'bubblingBed', {'system/controlDict:deltaT': str(dt),
                             'cells': f'({nx} {2*nx} 1)',
                             'diagnostics.particleOutput': 'no', 'diagnostics.cloud': 'no'}, 0.01 if quick else 0.05))
@@ -147,6 +147,7 @@ def main():
     ap.add_argument('--planes', default=','.join(AXES))
     ap.add_argument('--jobs', type=int, default=1)
     ap.add_argument('--out', default=here)
+    ap.add_argument('--merge', action='store_true', help="keep OUT/stabilityMap.json's points of the other planes")
     a = ap.parse_args()
     planes = a.planes.split(',')
     bad = [p for p in planes if p not in AXES]
@@ -160,6 +161,11 @@ def main():
     commit = subprocess.run(['git', '-C', repo, 'rev-parse', '--short', 'HEAD'], capture_output=True,
                             text=True).stdout.strip()
     for q in points:
+        q['commit'] = commit
+    old = os.path.join(a.out, 'stabilityMap.json')
+    if a.merge and os.path.isfile(old):
+        points = [q for q in json.load(open(old))['points'] if q['plane'] not in planes] + points
+    for q in points:
         print(f"{q['plane']:10s} {q['x']:<8g} {q['y']:<8g} {q['status']:8s} {q['message'][:110]}")
     json.dump({'quick': a.quick, 'commit': commit, 'points': points}, open(os.path.join(a.out, 'stabilityMap.json'), 'w'),
               indent=1)
@@ -167,7 +173,7 @@ def main():
         w = csv.writer(fh)
         w.writerow(['plane', 'x', 'y', 'status', 'message', 'wallSecondsPerSimulatedSecond', 'commit'])
         for q in points:
-            w.writerow([q['plane'], q['x'], q['y'], q['status'], q['message'], q.get('cost', ''), commit])
+            w.writerow([q['plane'], q['x'], q['y'], q['status'], q['message'], q.get('cost', ''), q.get('commit', commit)])
     figure(os.path.join(a.out, 'stabilityMap.png'), points)
     print('wrote', os.path.join(a.out, 'stabilityMap.{json,csv,png}'))
 

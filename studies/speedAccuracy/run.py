@@ -142,9 +142,29 @@ def set_command(k, v):
     return f'foamDictionary -entry {entry} -set "{v}" {file}'
 
 
+def run_timed(command, case, limit):
+    """Run command in case (log.foamRun, one thread): (exit code or None past limit s, its CPU seconds,
+    user + system, from the child's own resource usage: exact for each of several runs at once, start-up
+    included; the cost is the summary's cpuTime, the stepping's, where there is one)."""
+    import threading
+    with open(os.path.join(case, 'log.foamRun'), 'w') as log:
+        p = subprocess.Popen(command, cwd=case, stdout=log, stderr=subprocess.STDOUT,
+                             env=dict(os.environ, OMP_NUM_THREADS='1'))
+        timer = threading.Timer(limit, p.kill)
+        timer.start()
+        _, status, usage = os.wait4(p.pid, 0)
+        late = not timer.is_alive()
+        timer.cancel()
+        p.returncode = os.waitstatus_to_exitcode(status)
+    return (None if late else p.returncode), usage.ru_utime + usage.ru_stime
+
+
 def cpu_seconds(case):
-    """The run's CPU time, the log's last ExecutionTime (one thread: the wall time of a quiet core, and
-    unlike the wall time not inflated when more runs than cores share the machine)."""
+    """The run's CPU time: the file cpuSeconds run_timed left, else the log's last ExecutionTime (0.01 s
+    steps; one thread: the wall time of a quiet core, and unlike the wall time not inflated when more
+    runs than cores share the machine)."""
+    if os.path.isfile(os.path.join(case, 'cpuSeconds')):
+        return float(open(os.path.join(case, 'cpuSeconds')).read())
     last = None
     with open(os.path.join(case, 'log.foamRun')) as fh:
         for line in fh:
@@ -179,7 +199,8 @@ def run_point(scene, choice, quick, work, reuse=False):
         return dict(scene=scene, choice=choice, edits=edits, endTime=end, exitCode=0, seconds=s['wallTime'],
                     case=case, command=command_of(sc, edits, end), status='ran', reused=True,
                     summary={k: s[k] for k in s if not isinstance(s[k], (dict, list))},
-                    cost=cpu_seconds(case)/s['simulatedTime'], wallCost=s['wallTime']/s['simulatedTime'])
+                    cost=s.get('cpuTime', cpu_seconds(case))/s['simulatedTime'],
+                    wallCost=s['wallTime']/s['simulatedTime'])
     shutil.rmtree(case, ignore_errors=True)
     shutil.copytree(os.path.join(repo, 'tutorials', sc['tutorial']), case)
     prepare(case, sc, quick, edits)
@@ -189,12 +210,8 @@ def run_point(scene, choice, quick, work, reuse=False):
     foam_set(case, 'endTime', str(end), 'system/controlDict')
     limit = sc['limit'] if not quick else 600
     t0 = time.time()
-    with open(os.path.join(case, 'log.foamRun'), 'w') as log:
-        try:
-            rc = subprocess.run([sc.get('application', 'foamRun')], cwd=case, stdout=log, stderr=subprocess.STDOUT, timeout=limit,
-                                env=dict(os.environ, OMP_NUM_THREADS='1')).returncode
-        except subprocess.TimeoutExpired:
-            rc = None
+    rc, cpu = run_timed([sc.get('application', 'foamRun')], case, limit)
+    open(os.path.join(case, 'cpuSeconds'), 'w').write(f'{cpu!r}\n')
     point = dict(scene=scene, choice=choice, edits=edits, endTime=end, exitCode=rc, seconds=time.time() - t0,
                  case=case, command=command_of(sc, edits, end))
     if rc is None:
@@ -207,7 +224,7 @@ def run_point(scene, choice, quick, work, reuse=False):
         return point
     s = json.load(open(os.path.join(case, 'postProcessing', 'summary.json')))
     point.update(status='ran', summary={k: s[k] for k in s if not isinstance(s[k], (dict, list))},
-                 cost=cpu_seconds(case)/s['simulatedTime'], wallCost=s['wallTime']/s['simulatedTime'])
+                 cost=s.get('cpuTime', cpu)/s['simulatedTime'], wallCost=s['wallTime']/s['simulatedTime'])
     return point
 
 

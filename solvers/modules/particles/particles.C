@@ -97,6 +97,7 @@ particles::particles(Time& runTime)
         fatal(e, runTime);
     }
     clock_.resetTime();     // the wall time of the steps, as before the module form
+    cpuStart_ = std::clock();
     if (const dpm::ModelChoice* c = run_->modelChoice())
     {
         Info<< dpm::describeChoice(*c).c_str() << nl;
@@ -129,6 +130,7 @@ void particles::end(int signal)
         mkDir(dir);
         run_->writeParticles();
         dpm::Summary summary = dpm::runSummary(*run_, start_, clock_.elapsedTime());
+        summary.add("cpuTime", static_cast<double>(std::clock() - cpuStart_)/CLOCKS_PER_SEC);
         if (signal) summary.add("stopped", std::string("signal"));
         summary.write(dir/"summary.json");
     }

@@ -2,6 +2,7 @@
 #ifndef particles_H
 #define particles_H
 
+#include <ctime>
 #include "solverModule.H"
 #include "IOdictionary.H"
 #include "clockTime.H"
@@ -49,6 +50,7 @@ private:
     std::unique_ptr<dpm::ParticleRun> run_;
     dpm::RunStart start_;
     clockTime clock_;
+    std::clock_t cpuStart_ = 0;             //- the process's CPU time when the steps start
     progressMeter progress_;
 };
 

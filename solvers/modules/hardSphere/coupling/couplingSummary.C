@@ -24,6 +24,7 @@ void dpmCouplingOf<D>::writeSummary(const std::string& stopped) const
     s.add("simulatedTime", simulated);
     s.add("wallTime", wall);
     s.add("wallSecondsPerSimulatedSecond", simulated > 0 ? wall/simulated : 0.0);
+    s.add("cpuTime", static_cast<double>(std::clock() - cpuStart_)/CLOCKS_PER_SEC);
     // this run's collisions and wall time (a restart restores the earlier runs' counters:
     // statsAtStart_), and the whole history's collisions since the fill
     const auto& s0 = statsAtStart_;

@@ -2,6 +2,7 @@
 #ifndef dpmCouplingOf_H
 #define dpmCouplingOf_H
 
+#include <ctime>
 #include "dpmCoupling.H"
 #include "IOdictionary.H"
 #include "clockTime.H"
@@ -81,6 +82,7 @@ private:
     //  earlier runs'): the summary and the progress line count this run's only
     dpm::EngineStats statsAtStart_;
     clockTime clock_;
+    std::clock_t cpuStart_ = std::clock();  //- the process's CPU time at the clock's start
     progressMeter progress_;
     //- Rows of the .dat series every diagnostics sampleInterval (0: every step); the
     //  force balance is the mean since the last row. The statistics use every step.

@@ -343,7 +343,7 @@ def long_floor(work, ran, quick):
     cp -r WORK/bubblingBed-hardSphere WORK/bubblingBed-hardSphere_long; endTime 10; foamRun."""
     long = os.path.join(work, 'bubblingBed-hardSphere_long')
     exact = next((p for p in ran if p['choice'] == 'hardSphere'), None)
-    if quick or exact is None or not finished(long):
+    if quick or exact is None or not os.path.isdir(os.path.join(long, '10')):       # not run to 10 s (yet)
         return {}
     w = exact['summary']['buoyantWeightPerArea']
     return bubblingBed.window_floor([bubblingBed.measures(long, a, a + 2.5, 0.5, w) for a in (2.5, 5.0, 7.5)])

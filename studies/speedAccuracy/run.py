@@ -294,6 +294,8 @@ def panel(ax, rows, stopped, title, xlabel='|error| (relative)'):
         ax.text(0.02, 0.02 + 0.05*k, f'{choice}: {status}', transform=ax.transAxes, fontsize=6, color='tab:gray')
     ax.set_xscale('log')
     ax.set_yscale('log')
+    from matplotlib.ticker import NullFormatter
+    ax.xaxis.set_minor_formatter(NullFormatter())       # a narrow decade: the labels would overlap
     ax.set_xlabel(xlabel)
     ax.set_ylabel('CPU s per simulated s (one thread)')
     ax.set_title(title, fontsize=9)

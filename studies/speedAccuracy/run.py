@@ -188,9 +188,14 @@ def failure_message(case, rc):
     return msg.strip().strip('"')
 
 
+def case_name(choice):
+    """A folder name for a choice: spaces to _, % to pc, / to per, no parentheses."""
+    return choice.replace(' ', '_').replace('%', 'pc').replace('/', 'per').replace('(', '').replace(')', '')
+
+
 def run_point(scene, choice, quick, work, reuse=False):
     sc = SCENES[scene]
-    case = os.path.join(work, f'{scene}-{choice.replace(" ", "_").replace("%", "pc").replace("(", "").replace(")", "")}')
+    case = os.path.join(work, f'{scene}-{case_name(choice)}')
     edits = dict(sc['edits'])
     edits.update({k: v.replace('IMPACT', str(sc['impact'])) for k, v in CHOICES[choice].items()})
     end = sc['end'][1 if quick else 0]

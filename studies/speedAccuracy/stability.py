@@ -71,9 +71,25 @@ def checks(plane, s):
     return ''
 
 
-def run_one(plane, point, work, quick):
+def warning_of(case):
+    """The first warning the run's log gives (OpenFOAM's 'FOAM Warning' blocks; the one about PWD, of the
+    environment, left out), or ''."""
+    lines = open(os.path.join(case, 'log.foamRun')).read().splitlines()
+    for i, line in enumerate(lines):
+        if 'FOAM Warning' in line:
+            body = [l.strip() for l in lines[i + 1:i + 8] if l.strip() and not l.strip().startswith(('From ', 'in file'))]
+            if body and 'PWD is not the cwd' not in body[0]:
+                return body[0]
+    return ''
+
+
+def run_one(plane, point, work, quick, reuse=False):
     x, y, tutorial, edits, end, solver = point
     case = os.path.join(work, f'{plane}-{x:g}-{y:g}')
+    log = os.path.join(case, 'log.foamRun')
+    if reuse and os.path.isfile(log) and (os.path.isfile(os.path.join(case, 'postProcessing', 'summary.json'))
+                                         or 'FOAM FATAL' in open(log).read()):
+        return classify(plane, x, y, edits, end, case, 0 if 'FOAM FATAL' not in open(log).read() else 1)
     shutil.rmtree(case, ignore_errors=True)
     shutil.copytree(os.path.join(repo, 'tutorials', tutorial), case)
     for k, v in edits.items():
@@ -94,6 +110,12 @@ def run_one(plane, point, work, quick):
                                 env=dict(os.environ, OMP_NUM_THREADS='1')).returncode
         except subprocess.TimeoutExpired:
             rc = None
+    return classify(plane, x, y, edits, end, case, rc)
+
+
+def classify(plane, x, y, edits, end, case, rc):
+    """What the code reported: stopped (its message), silent (a check failed, or killed without a
+    message), warned (ran, checks pass, with the log's first warning), ran."""
     out = dict(plane=plane, x=x, y=y, edits=edits, endTime=end, exitCode=rc)
     if rc is None:
         return dict(out, status='silent', message='no message: killed after the wall-time limit')
@@ -101,10 +123,13 @@ def run_one(plane, point, work, quick):
         return dict(out, status='stopped', message=failure_message(case, rc))
     s = json.load(open(os.path.join(case, 'postProcessing', 'summary.json')))
     bad = checks(plane, s)
-    out['cost'] = s['wallTime']/s['simulatedTime']
+    out['cost'] = s.get('cpuTime', s['wallTime'])/s['simulatedTime']
     if plane == 'gas':
         out['courant'] = 0.9*x/y/0.4                        # the inflow's interstitial u (eps 0.4) DT/dx
-    return dict(out, status='silent' if bad else 'ran', message=bad)
+    if bad:
+        return dict(out, status='silent', message=bad)
+    warned = warning_of(case)
+    return dict(out, status='warned' if warned else 'ran', message=warned)
 
 
 AXES = {'softSphere': ('stepsPerContact (sub-steps per contact time)', 'maxOverlap at 0.6 m/s (softer up)'),
@@ -117,27 +142,34 @@ def figure(path, points):
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt
     planes = [p for p in AXES if any(q['plane'] == p for q in points)]
-    fig, axes = plt.subplots(1, len(planes), figsize=(6*len(planes), 5), squeeze=False)
-    style = {'ran': ('o', 'tab:green'), 'stopped': ('s', 'tab:orange'), 'silent': ('X', 'tab:red')}
+    fig, axes = plt.subplots(1, len(planes), figsize=(6.5*len(planes), 6.5), squeeze=False)
+    style = {'ran': ('o', 'tab:green'), 'warned': ('^', 'tab:olive'), 'stopped': ('s', 'tab:orange'),
+             'silent': ('X', 'tab:red')}
     for ax, plane in zip(axes[0], planes):
         pts = [q for q in points if q['plane'] == plane]
         for st, (m, c) in style.items():
             sel = [q for q in pts if q['status'] == st]
             ax.scatter([q['x'] for q in sel], [q['y'] if q['y'] > 0 else 3e-6 for q in sel], marker=m, c=c, s=70,
-                       label={'ran': 'ran, checks pass', 'stopped': 'clear stop', 'silent': 'silent bad result'}[st])
+                       label={'ran': 'ran, checks pass', 'warned': 'ran with a warning', 'stopped': 'clear stop',
+                              'silent': 'silent bad result'}[st])
+        codes = {}                                          # each message once, by letter, under the panel
         for q in pts:
             at = (q['x'], q['y'] if q['y'] > 0 else 3e-6)
-            if q['status'] != 'ran':
-                ax.annotate(q['message'][:38], at, fontsize=5, xytext=(4, -8), textcoords='offset points')
-            else:                                           # what it cost: wall s per simulated s
+            if q['message']:
+                key = q['message'][:32]                     # one letter per kind of message
+                code = codes.setdefault(key, (chr(ord('A') + len(codes)), q['message']))[0]
+                ax.annotate(code, at, fontsize=7, xytext=(-9, -10), textcoords='offset points')
+            if q['status'] in ('ran', 'warned'):           # what it cost: CPU s per simulated s
                 ax.annotate(f"{q['cost']:.3g}", at, fontsize=6, xytext=(4, 3), textcoords='offset points')
+        ax.text(0, -0.16, '\n'.join(f'{c}: {m[:95]}' for c, m in codes.values()), transform=ax.transAxes, fontsize=5.5,
+                va='top', wrap=True)
         ax.set_xscale('log' if plane != 'hardSphere' else 'linear')
         ax.set_yscale('log')
         ax.set_xlabel(AXES[plane][0])
         ax.set_ylabel(AXES[plane][1])
-        ax.set_title(f'{plane} (numbers: wall s per simulated s)', fontsize=9)
+        ax.set_title(f'{plane} (numbers: CPU s per simulated s)', fontsize=9)
         ax.legend(fontsize=7)
-    fig.tight_layout()
+    fig.subplots_adjust(bottom=0.33, wspace=0.3)
     fig.savefig(path, dpi=110)
 
 
@@ -148,6 +180,7 @@ def main():
     ap.add_argument('--jobs', type=int, default=1)
     ap.add_argument('--out', default=here)
     ap.add_argument('--merge', action='store_true', help="keep OUT/stabilityMap.json's points of the other planes")
+    ap.add_argument('--reuse', action='store_true', help='classify the finished runs in OUT/stabilityRuns again')
     a = ap.parse_args()
     planes = a.planes.split(',')
     bad = [p for p in planes if p not in AXES]
@@ -157,7 +190,7 @@ def main():
     os.makedirs(work, exist_ok=True)
     todo = [(pl, pt) for pl in planes for pt in plane_points(pl, a.quick)]
     with ThreadPoolExecutor(max_workers=max(1, a.jobs)) as pool:
-        points = list(pool.map(lambda t: run_one(t[0], t[1], work, a.quick), todo))
+        points = list(pool.map(lambda t: run_one(t[0], t[1], work, a.quick, a.reuse), todo))
     commit = subprocess.run(['git', '-C', repo, 'rev-parse', '--short', 'HEAD'], capture_output=True,
                             text=True).stdout.strip()
     for q in points:

@@ -170,12 +170,24 @@ case_test(dpmRun.settlingBedAuto settlingBed ok
     --check "s['autoScene'] == 'settlingBed' and s['autoChoice'] == 'softSphere 4%' and s['particleModel'] == 'softSphere'"
     --check "less(s['autoRequiredAccuracy'], s['autoAccuracy'])"
     --check "between(0.80, s['nParticles']*pi/4*d**2/(L[0]*2*s['bedMassCentre']), pi/(2*sqrt(3)))")
-# With an accuracy tighter than any soft row meets but the 1% one (0.07% off), the same bed runs that.
+# With an accuracy tighter than every cheaper row meets (the closest, MINCO 1e-3, is 0.016% off),
+# the same bed runs the exact model.
 case_test(dpmRun.settlingBedAutoTight settlingBed ok
     --set ${P} particleModel auto
     --set ${P} autoCoeffs {}
-    --set ${P} autoCoeffs/accuracy 0.001
-    --check "s['autoChoice'] == 'softSphere 1%' and s['autoAccuracy'] == 0.001")
+    --set ${P} autoCoeffs/accuracy 1e-4
+    --check "s['autoChoice'] == 'hardSphere' and s['particleModel'] == 'hardSphere' and s['autoAccuracy'] == 1e-4")
+# The bubbling bed (u = 3 u_mf) is the bubblingBed scene, whose cheapest row within 2% is the TC
+# model with 1e-5 s (95 against 122 CPU s per simulated s, no measure beyond two standard errors of
+# the exact model's long run): the first 100 steps with it, the momentum exchange exact.
+case_test(hardSphereFoam.bubblingBedAuto bubblingBed ok --args 0.01
+    --set ${P} coupling/statisticsStartTime 0
+    --set system/controlDict functions/average/timeStart 0
+    --set ${P} particleModel auto
+    --log "particleModel auto: hardSphere tc 1e-5, for the nearest measured scene bubblingBed: a gas-fluidized bed .u/u_mf = 3"
+    --check "s['autoScene'] == 'bubblingBed' and s['autoChoice'] == 'hardSphere tc 1e-5' and s['particleModel'] == 'hardSphere'"
+    --check "s['tcElasticCollisions'] > 0"
+    --check "less(s['maxMomentumExchangeRelativeError'], 1e-12)")
 
 # Where the soft spheres fail (studies/speedAccuracy/stability.py): with 1 or 2 sub-steps per
 # contact the settling bed's energy budget closed only to 187% and the bed never came to rest, a

@@ -145,9 +145,21 @@ def window_floor(windows):
     return out
 
 
-def errors(ours, ref, floor=None):
-    """{measure: (error, uncertainty)} of a point's measures against the reference's; the uncertainty
-    at least the window floor times sqrt(2) (two windows of the same physics differ by that much)."""
+def window_mean(windows):
+    """Measures of several windows as one: the mean, +- the windows' scatter over sqrt(their number)."""
+    out = {}
+    for m in MEASURES:
+        v = np.array([np.asarray(w[m][0]) for w in windows])
+        out[m] = (v.mean(axis=0), v.std(axis=0, ddof=1)/math.sqrt(len(v)))
+        if m != 'voidProfile':
+            out[m] = (float(out[m][0]), float(out[m][1]))
+    return out
+
+
+def errors(ours, ref, floor=None, ref_windows=1):
+    """{measure: (error, uncertainty)} of a point's measures against the reference's (the mean of
+    ref_windows windows); the uncertainty at least the window floor times sqrt(1 + 1/ref_windows)
+    (a window and the reference's mean of the same physics differ by that much)."""
     out = {}
     for m in MEASURES:
         (v, u), (r, ur) = ours[m], ref[m]
@@ -156,7 +168,7 @@ def errors(ours, ref, floor=None):
             err, unc = float(np.sqrt(np.mean(d*d))), float(np.sqrt(np.mean(u*u + ur*ur)))
         else:
             err, unc = v/r - 1, math.hypot(u/r, v*ur/(r*r))
-        out[m] = (err, max(unc, math.sqrt(2)*(floor or {}).get(m, 0.0)))
+        out[m] = (err, max(unc, math.sqrt(1 + 1/ref_windows)*(floor or {}).get(m, 0.0)))
     return out
 
 

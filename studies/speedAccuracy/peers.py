@@ -5,8 +5,8 @@ reaches about 0.015 s of the bed in 10 minutes, far from any measure of the bubb
 
 Usage: peers.py [--steps N] [--out DIR] [--peer PATH]
 Copies the peer case, makes its packing (the peer's tools/makePackedBed.py, seed 1), runs DPMFoam for
-N flow steps of 1e-4 s (default 12) and writes DIR/peers.json: the wall seconds per simulated second
-over the steps after the first two (start-up left out), the median and the range of the per-step times.
+N flow steps of 1e-4 s (default 12) and writes DIR/peers.json: the CPU seconds per simulated second
+over the steps after the first two (start-up left out; the log's ExecutionTime, CPU s), the median and the range of the per-step times.
 """
 import argparse, json, os, re, shutil, subprocess, sys
 
@@ -43,7 +43,7 @@ def main():
     cost = (clock[-1] - clock[2])/((len(clock) - 3)*dt)
     load = os.getloadavg()[0]
     out = {'peer': 'DPMFoam (OpenFOAM v1912), ../shared/peers/dpmfoam-bed2D', 'steps': len(steps),
-           'wallSecondsPerSimulatedSecond': cost, 'stepMedian': steps[len(steps)//2], 'stepMin': steps[0],
+           'cpuSecondsPerSimulatedSecond': cost, 'stepMedian': steps[len(steps)//2], 'stepMin': steps[0],
            'stepMax': steps[-1], 'loadAverage': load,
            'command': f'studies/speedAccuracy/peers.py --steps {a.steps}'}
     json.dump(out, open(os.path.join(a.out, 'peers.json'), 'w'), indent=1)

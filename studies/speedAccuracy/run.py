@@ -345,15 +345,16 @@ def bed_figure(path, points):
     fig.savefig(path, dpi=100)
 
 
-def long_floor(work, ran, quick):
-    """The window floor (bubblingBed.window_floor) from the exact model continued to 10 s, if it ran:
-    cp -r WORK/bubblingBed-hardSphere WORK/bubblingBed-hardSphere_long; endTime 10; foamRun."""
-    long = os.path.join(work, 'bubblingBed-hardSphere_long')
-    exact = next((p for p in ran if p['choice'] == 'hardSphere'), None)
-    if quick or exact is None or not os.path.isdir(os.path.join(long, '10')):       # not run to 10 s (yet)
-        return {}
-    w = exact['summary']['buoyantWeightPerArea']
-    return bubblingBed.window_floor([bubblingBed.measures(long, a, a + 2.5, 0.5, w) for a in (2.5, 5.0, 7.5)])
+def long_windows(work, choice, ran, quick):
+    """The measures of the three 2.5-s windows (2.5-5, 5-7.5, 7.5-10 s) of a choice's point continued to
+    10 s, if it was (cp -r WORK/bubblingBed-<choice> WORK/bubblingBed-<choice>_long; endTime 10;
+    foamRun there), else None."""
+    long = os.path.join(work, f'bubblingBed-{case_name(choice)}_long')
+    p = next((q for q in ran if q['choice'] == choice), None)
+    if quick or p is None or not os.path.isdir(os.path.join(long, '10')):       # not run to 10 s (yet)
+        return None
+    w = p['summary']['buoyantWeightPerArea']
+    return [bubblingBed.measures(long, a, a + 2.5, 0.5, w) for a in (2.5, 5.0, 7.5)]
 
 
 def bed_errors(points, quick, work):
@@ -367,21 +368,29 @@ def bed_errors(points, quick, work):
         p['measures'] = {k: bubblingBed.scalar(v) for k, v in m.items()}
         p['_m'] = m
     ref = next((p for p in ran if p['choice'] == sc['reference']), None)
-    floor = long_floor(work, ran, quick)
+    exact = long_windows(work, 'hardSphere', ran, quick)
+    floor = bubblingBed.window_floor(exact) if exact else {}
+    # the long reference: the mean of its three windows, +- their scatter over sqrt(3)
+    long_ref = long_windows(work, sc['reference'], ran, quick)
+    reference = bubblingBed.window_mean(long_ref) if long_ref else (ref['_m'] if ref else None)
+    if ref is not None:
+        ref['referenceWindows'] = len(long_ref) if long_ref else 1
     for p in ran:
-        if ref is None:
+        if reference is None:
             p['errors'] = {}
             p['error'] = p['uncertainty'] = float('nan')
             continue
-        p['errors'] = {k: list(v) for k, v in bubblingBed.errors(p['_m'], ref['_m'], floor).items()}
+        p['errors'] = {k: list(v) for k, v in bubblingBed.errors(p['_m'], reference, floor,
+                                                                 len(long_ref) if long_ref else 1).items()}
         p['error'], p['uncertainty'] = p['errors']['dpStd']      # the headline of the common chart
     for p in ran:
         del p['_m']
-    return floor
+    exact_mean = {k: bubblingBed.scalar(v) for k, v in bubblingBed.window_mean(exact).items()} if exact else {}
+    return floor, exact_mean
 
 
-def write_tables(out, points, commit, quick, floor):
-    json.dump({'quick': quick, 'commit': commit, 'bedWindowFloor': floor, 'points': points},
+def write_tables(out, points, commit, quick, floor, exact_mean):
+    json.dump({'quick': quick, 'commit': commit, 'bedWindowFloor': floor, 'bedExactLong': exact_mean, 'points': points},
               open(os.path.join(out, 'speedAccuracy.json'), 'w'), indent=1)
     with open(os.path.join(out, 'speedAccuracy.csv'), 'w', newline='') as fh:
         w = csv.writer(fh)
@@ -433,13 +442,13 @@ def main():
         for p in points:
             if p['scene'] == scene and p['status'] == 'ran':
                 p['error'], p['uncertainty'] = error_of(p, ref)
-    floor = bed_errors(points, a.quick, work) if 'bubblingBed' in scenes else {}
+    floor, exact_mean = bed_errors(points, a.quick, work) if 'bubblingBed' in scenes else ({}, {})
     for p in points:
         p['commit'] = commit
         if p['status'] == 'ran':
             print(f"{p['scene']:12s} {p['choice']:26s} {p['cost']:10.4g} CPU s/s  error {p['error']:+.4g} +- "
                   f"{p['uncertainty']:.2g}")
-    write_tables(a.out, points, commit, a.quick, floor)
+    write_tables(a.out, points, commit, a.quick, floor, exact_mean)
     figure(os.path.join(a.out, 'speedAccuracy.png'), points)
     if 'bubblingBed' in scenes:
         bed_figure(os.path.join(a.out, 'speedAccuracyBubblingBed.png'), points)

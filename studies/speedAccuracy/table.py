@@ -2,9 +2,9 @@
 """particleModel auto's table (studies/speedAccuracy/modelChoices.csv) from the study's points.
 
 Usage: table.py [--out CSV] JSON [JSON ...]   (speedAccuracy.json files of run.py; later files replace
-the scenes of earlier ones). One row per choice that particleModel auto may apply (entries of
-constant/dpmProperties only, and none of the collision coefficients: auto changes the numerics and the
-particle model, never the material), with its cost and the smallest accuracy it meets on its scene:
+the scenes of earlier ones). One row per choice that particleModel auto may apply (the particle model,
+softSphereCoeffs, MINCO, the TC model, the neighbour-list skin: the numerics and the particle model,
+never the material, the gas options or DT), on the scenes auto places cases on, with its cost and the smallest accuracy it meets on its scene:
 the largest |error| against the exact hard-sphere model at the same settings (the scene's 'hardSphere'
 point) over the scene's measures, counting only errors beyond two standard errors (an error within
 them is indistinguishable from the exact model's and counts 0). dpmLib compiles the file in
@@ -24,7 +24,9 @@ sys.path.insert(0, here)
 import bubblingBed  # noqa: E402
 from run import CHOICES, SCENES  # noqa: E402
 
-MATERIAL = re.compile(r'^collision\.(particleParticle|particleWall)\.')
+# what particleModel auto may set (dpmLib's applyChoice), and the scenes it places a case on
+AUTO_KEYS = re.compile(r'^(particleModel|softSphereCoeffs|collision\.minco|collision\.tcModel|neighbourList\.skin)$')
+AUTO_SCENES = ('enskogGas', 'haffCooling', 'settlingBed', 'bubblingBed')
 
 
 def flat_entries(choice, impact):
@@ -41,7 +43,7 @@ def flat_entries(choice, impact):
 
 
 def applicable(choice):
-    return all(':' not in k and not MATERIAL.match(k) for k in CHOICES[choice])
+    return all(AUTO_KEYS.match(k) for k in CHOICES[choice])
 
 
 def required(errors):
@@ -49,7 +51,7 @@ def required(errors):
     return max([abs(e) if abs(e) > 2*(u if math.isfinite(u) else 0) else 0.0 for e, u in errors] or [0.0])
 
 
-def scene_rows(points, scene, floor):
+def scene_rows(points, scene, floor, exact_long=None):
     ran = {p['choice']: p for p in points if p['scene'] == scene and p['status'] == 'ran'}
     exact = ran.get('hardSphere')
     if exact is None:
@@ -60,7 +62,10 @@ def scene_rows(points, scene, floor):
         if not applicable(choice):
             continue
         if scene == 'bubblingBed':
-            errs = list(bubblingBed.errors(measured(p), measured(exact), floor).values())
+            # against the exact model's long run (three windows) where there is one
+            ref, n = ({k: (np.asarray(v[0]), np.asarray(v[1])) for k, v in exact_long.items()}, 3) if exact_long \
+                else (measured(exact), 1)
+            errs = list(bubblingBed.errors(measured(p), ref, floor, n).values())
         else:
             errs = [(p['error'] - exact['error'], math.hypot(p['uncertainty'], exact['uncertainty']))]
         entries = [('particleModel', 'softSphere' if choice.startswith('softSphere') else 'hardSphere')]
@@ -78,12 +83,12 @@ def main():
     for path in a.json:
         d = json.load(open(path))
         commits.append(d.get('commit', '?'))
-        for scene in {p['scene'] for p in d['points']}:
-            scenes[scene] = scene_rows(d['points'], scene, d.get('bedWindowFloor') or {})
+        for scene in {p['scene'] for p in d['points']} & set(AUTO_SCENES):
+            scenes[scene] = scene_rows(d['points'], scene, d.get('bedWindowFloor') or {}, d.get('bedExactLong'))
     with open(a.out, 'w') as fh:
         fh.write('# particleModel auto: measured choices per reference scene (studies/speedAccuracy/table.py from '
                  + ', '.join(os.path.relpath(p, os.path.dirname(os.path.abspath(a.out))) for p in a.json)
-                 + f'; commits {", ".join(commits)})\n# cost: wall s per simulated s; requiredAccuracy: the largest '
+                 + f'; commits {", ".join(commits)})\n# cost: CPU s per simulated s (one thread); requiredAccuracy: the largest '
                  'error against the exact model beyond two standard errors\nscene,choice,cost,requiredAccuracy,entries\n')
         for scene in SCENES:
             for r in scenes.get(scene, []):

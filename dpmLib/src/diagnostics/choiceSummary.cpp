@@ -22,7 +22,7 @@ std::string describeChoice(const ModelChoice& c)
     std::ostringstream os;
     os << "particleModel auto: " << c.row.choice << ", for the nearest measured scene " << c.scene << ": " << c.why;
     if (c.measured)
-        os << "; measured there " << c.row.cost << " wall s per simulated s, error within " << c.row.requiredAccuracy
+        os << "; measured there " << c.row.cost << " CPU s per simulated s, error within " << c.row.requiredAccuracy
            << " of the exact model (accuracy " << c.accuracy << ", autoCoeffs; studies/speedAccuracy/modelChoices.csv)";
     else
         os << "; no measured choice of that scene is within accuracy " << c.accuracy << ": the exact model";

@@ -279,16 +279,17 @@ def pareto(points):
     return sorted(front, key=lambda p: p['cost'])
 
 
-def panel(ax, rows, stopped, title, xlabel='|error| (relative)'):
+def panel(ax, rows, stopped, title, xlabel='|error| (relative)', floor=1e-6):
     """One chart: rows of dict(choice, cost, error, uncertainty), log axes, error bars, the Pareto front,
-    and the choices that did not run named in grey."""
-    floor = 1e-6
+    and the choices that did not run named in grey. Errors below floor are drawn at it; a hollow marker
+    is an error within two uncertainties (indistinguishable from the reference)."""
     rows = [r for r in rows if not math.isnan(r['error'])]
     for r in rows:
         x = max(abs(r['error']), floor)
         u = r['uncertainty'] if not math.isnan(r['uncertainty']) else 0.0
-        ax.errorbar(x, r['cost'], xerr=[[min(u, x - floor*0.5)], [u]], fmt='o', capsize=3,
-                    color='tab:red' if 'soft' in r['choice'] else 'tab:blue')
+        color = 'tab:red' if 'soft' in r['choice'] else 'tab:blue'
+        ax.errorbar(x, r['cost'], xerr=[[min(u, x - floor*0.5)], [u]], fmt='o', capsize=3, color=color,
+                    mfc=color if abs(r['error']) > 2*u else 'white')
         ax.annotate(r['choice'], (x, r['cost']), fontsize=6, xytext=(3, 3), textcoords='offset points')
     front = pareto(rows)
     if len(front) > 1:
@@ -339,8 +340,11 @@ def bed_figure(path, points):
         rows = [dict(choice=p['choice'], cost=p['cost'], error=p['errors'][m][0], uncertainty=p['errors'][m][1])
                 for p in ran]
         panel(ax, rows, [(p['choice'], p['status']) for p in bed if p['status'] != 'ran'], f'bubblingBed: {m}',
-              'RMS difference of void fraction' if m in bubblingBed.ABSOLUTE else '|error| (relative)')
-    fig.suptitle(f'bubbling bed (Table 3.1), measures against {SCENES["bubblingBed"]["reference"]}', fontsize=11)
+              'RMS difference of void fraction' if m in bubblingBed.ABSOLUTE else '|error| (relative)', floor=1e-3)
+    ref = next((p for p in bed if p['choice'] == SCENES['bubblingBed']['reference']), {})
+    fig.suptitle(f'bubbling bed (Table 3.1), 2.5-5 s from the developed state, measures against '
+                 f'{SCENES["bubblingBed"]["reference"]} (mean of {ref.get("referenceWindows", 1)} 2.5-s windows); '
+                 'hollow: within two uncertainties', fontsize=10)
     fig.tight_layout()
     fig.savefig(path, dpi=100)
 

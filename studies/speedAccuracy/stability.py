@@ -194,7 +194,10 @@ def main():
     commit = subprocess.run(['git', '-C', repo, 'rev-parse', '--short', 'HEAD'], capture_output=True,
                             text=True).stdout.strip()
     for q in points:
-        q['commit'] = commit
+        made = os.path.join(work, f"{q['plane']}-{q['x']:g}-{q['y']:g}", 'commit')   # the build that ran it
+        q['commit'] = open(made).read().strip() if os.path.isfile(made) else commit
+        if not os.path.isfile(made) and not a.reuse:
+            open(made, 'w').write(commit + '\n')
     old = os.path.join(a.out, 'stabilityMap.json')
     if a.merge and os.path.isfile(old):
         points = [q for q in json.load(open(old))['points'] if q['plane'] not in planes] + points

@@ -23,7 +23,7 @@ done
 import filecmp, json, os, re, sys
 import h5py, numpy as np
 work = sys.argv[1]
-wall = re.compile(r"(?i)(seconds|wallTime|perWallSecond|wallSecondsPerSimulatedSecond)$")
+wall = re.compile(r"(?i)(seconds|wallTime|cpuTime|perWallSecond|wallSecondsPerSimulatedSecond)$")
 bad = 0
 def files(root):
     out = set()

@@ -41,7 +41,7 @@ same() {  # case-a case-b expected-superficialVelocity-at-the-end
         || /usr/bin/python3 - "$a/0.005/uniform/dpmState.h5" "$b/0.005/uniform/dpmState.h5" <<'PY' || failed=1
 import re, sys, h5py
 a, b = (h5py.File(f, "r") for f in sys.argv[1:3])
-skip = re.compile(r"(?i)(seconds|wallTime)$")     # wall-clock timings
+skip = re.compile(r"(?i)(seconds|wallTime|cpuTime)$")     # wall-clock and CPU timings
 bad = [k for k in a if not skip.search(k) and a[k][()].tobytes() != b[k][()].tobytes()]
 print("particle state:", "identical but for timings" if not bad else f"FAIL: {bad}")
 sys.exit(1 if bad else 0)

@@ -84,7 +84,7 @@ bad = []
 # -- the state file, every dataset by name
 # The engine's bookkeeping and wall-clock timings may differ; times from OpenFOAM's clock
 # may differ by rounding (1e-12 s).
-skipped = re.compile(r"(?i)(staleEvents|listBuilds|pairPredictions|seconds|wallTime)$")
+skipped = re.compile(r"(?i)(staleEvents|listBuilds|pairPredictions|seconds|wallTime|cpuTime)$")
 clock = re.compile(r"(?i)(nextRow|time)$")
 # Unnamed vectors of state files that predate one named entry per value, named here in
 # the order the code wrote them (dpmLib Simulation::save, the solver's saveState), so that

@@ -73,8 +73,8 @@ def case_wake_ratios(folder, t0, nx, ny, window=1.0):
     return out
 
 
-def case_bubble_statistics(folder, t0, nx, ny, width, height, g=9.81, max_interval=0.1):
-    """Bubbles of every write time after t0 (bin/plotting's detector and tracking between successive
+def case_bubble_statistics(folder, t0, nx, ny, width, height, g=9.81, max_interval=0.1, t1=float('inf')):
+    """Bubbles of every write time in (t0, t1] (bin/plotting's detector and tracking between successive
     writes): the mean number per snapshot, the mean 2-D equivalent diameter (m), the mean rise velocity
     of the tracked pairs (m/s) and the mean of u_b/sqrt(g D_b) over them (2-D theory: 0.5). Writes more
     than max_interval apart give no rise (a bubble moves more than its diameter between them)."""
@@ -83,7 +83,7 @@ def case_bubble_statistics(folder, t0, nx, ny, width, height, g=9.81, max_interv
     xc, yc = (np.arange(nx) + 0.5)*width/nx, (np.arange(ny) + 0.5)*height/ny
     series = [(t, find_bubbles(np.broadcast_to(read_cell_field(os.path.join(d, 'alpha')), (nx*ny,)).reshape(ny, nx),
                                xc, yc))
-              for t, d in time_dirs(folder) if t > t0 and os.path.isfile(os.path.join(d, 'alpha'))]
+              for t, d in time_dirs(folder) if t0 < t <= t1 + 1e-9 and os.path.isfile(os.path.join(d, 'alpha'))]
     spacing = float(np.median(np.diff([t for t, _ in series]))) if len(series) > 1 else float('inf')
     rises = track(series, height/2)[0] if spacing <= max_interval + 1e-9 else []
     sizes = [b['diameter'] for _, bs in series for b in bs]

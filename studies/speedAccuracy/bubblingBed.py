@@ -31,6 +31,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'common'))
+from bubbleWake import case_bubble_statistics  # noqa: E402
 from studyStats import load_tableA1, read_cell_field, standard_error, time_dirs, windows  # noqa: E402
 
 NX, NY, WIDTH, HEIGHT = 20, 40, 0.1, 0.4        # tutorials/bubblingBed/system/blockMeshDict
@@ -59,15 +60,10 @@ def layer_profile(case, t0, t1):
 
 
 def bubbles(case, t0, t1):
-    """Mean bubble diameter and rise velocity over the write times in (t0, t1] (bin/plotting's detector)."""
-    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', 'bin'))
-    from plotting.bubbles import find_bubbles, track
-    xc, yc = (np.arange(NX) + 0.5)*WIDTH/NX, (np.arange(NY) + 0.5)*HEIGHT/NY
-    series = [(t, find_bubbles(read_cell_field(os.path.join(d, 'alpha')).reshape(NY, NX), xc, yc))
-              for t, d in time_dirs(case) if t0 < t <= t1 + 1e-9 and os.path.isfile(os.path.join(d, 'alpha'))]
-    sizes = [b['diameter'] for _, bs in series for b in bs]
-    rising = [r['riseVelocity'] for r in track(series, HEIGHT/2)[0] if r['riseVelocity'] > 0]
-    return (float(np.mean(sizes)) if sizes else math.nan, float(np.mean(rising)) if rising else math.nan)
+    """Mean bubble diameter and rise velocity over the write times in (t0, t1] (studies/common's
+    bubble statistics: bin/plotting's detector)."""
+    s = case_bubble_statistics(case, t0, NX, NY, WIDTH, HEIGHT, t1=t1)
+    return s['bubbleDiameter'], s['bubbleRiseVelocity']
 
 
 def series_standard_error(x):

@@ -106,6 +106,22 @@ case_test(dpmRun.hopper tests/cases/hopper ok
     --check "between(11.7 - 2, s['nParticles'], 11.7 + 2)"
     --check "near(s['massIn'], s['particlesIn']*2500*4/3*pi*(0.5e-3)**3, 1e-12)"
     --check "less(s['energy_maxClosureError'], 1e-12)")
+# The hopper with its feed recycling the floor's drain (recycle floor instead of massFlux) and 20 beads:
+# the count stays 20, what arrives is what left (count and mass exactly), and each bead falls the 4.5 cm
+# to the drain (free fall about 0.1 s from rest, 58 ms from the feed at 0.5 m/s) at least twice in 0.3 s
+# (measured 88 out and in, 4.4 each). The budget closes to round-off (measured 5e-15).
+case_test(dpmRun.hopperRecycle tests/cases/hopper ok
+    --set constant/dpmProperties initialParticles/nParticles 20
+    --remove constant/dpmProperties particleFlux/top/massFlux
+    --set constant/dpmProperties particleFlux/top/recycle floor
+    --check "s['nParticles'] == 20 and s['particlesIn'] == s['particlesOut']"
+    --check "s['particlesOut'] >= 40"
+    --check "s['massIn'] == s['massOut']"
+    --check "less(s['energy_maxClosureError'], 1e-12)")
+# A feed needs one of massFlux and recycle.
+case_test(dpmRun.hopperRecycleAndMassFlux tests/cases/hopper fail
+    --set constant/dpmProperties particleFlux/top/recycle floor
+    --log "needs one of massFlux .* and recycle")
 # A particle feed whose particles per exchange cannot fit in its zone is refused before the run.
 case_test(dpmRun.hopperFluxTooLarge tests/cases/hopper fail
     --set constant/dpmProperties particleFlux/top/massFlux 1e5

@@ -86,7 +86,7 @@ void dpmDictionary::readParticleFlux(const dictionary& dict, dpm::Settings& s, c
                 << " through the face) and drain (particles leave through it)" << exit(FatalIOError);
         }
         r.feed = type == "feed";
-        checkKeywords(rule, r.feed ? wordList({"type", "face", "patch", "zone", "species", "massFlux", "velocity", "depth", "seed"})
+        checkKeywords(rule, r.feed ? wordList({"type", "face", "patch", "zone", "species", "massFlux", "recycle", "velocity", "depth", "seed"})
                                    : wordList({"type", "face", "patch", "zone"}));
         if (rule.found("patch") == rule.found("face"))
         {
@@ -114,7 +114,14 @@ void dpmDictionary::readParticleFlux(const dictionary& dict, dpm::Settings& s, c
                     << "species " << species << " in " << rule.name() << " is not one of the case's (species in "
                     << "constant/dpmProperties)" << exit(FatalIOError);
             }
-            r.massFlux = rule.get<scalar>("massFlux");
+            if (rule.found("massFlux") == rule.found("recycle"))
+            {
+                FatalIOErrorInFunction(rule)
+                    << rule.name() << " needs one of massFlux (kg/(m2 s)) and recycle (the name of a drain whose"
+                    << " particles it feeds back)" << exit(FatalIOError);
+            }
+            r.recycle = rule.getOrDefault<word>("recycle", word::null);
+            r.massFlux = rule.getOrDefault<scalar>("massFlux", 0);
             const vector v = rule.getOrDefault<vector>("velocity", Zero);
             r.velocity = {v.x(), v.y(), v.z()};
             r.depth = rule.getOrDefault<scalar>("depth", 0);

@@ -53,6 +53,7 @@ FluxRules<D>::FluxRules(const Settings& s)
         else if (!(r.zone > (r.feed ? 1 : 0)))
             os << what << ": zone = " << r.zone << " diameters must be > " << (r.feed ? 1 : 0);
         else if (r.feed && !known) os << what << ": species " << r.species << " is not one of the case's";
+        else if (r.feed && !r.recycle.empty()) {}     // checked below, once every rule is known
         else if (r.feed && !(r.massFlux > 0)) os << what << ": massFlux = " << r.massFlux << " kg/(m2 s) must be > 0";
         else if (r.feed && D == 2 && !(r.depth > 0)) os << what << ": a 2-D feed needs the slab's depth (m) for its area";
         else if (r.feed)
@@ -71,6 +72,21 @@ FluxRules<D>::FluxRules(const Settings& s)
         if (!os.str().empty()) throw Error(os.str());
         rules_.push_back(Rule{r});
     }
+    for (auto& rule : rules_)
+    {
+        if (rule.s.recycle.empty()) continue;
+        std::string drains;
+        for (std::size_t k = 0; k < rules_.size(); ++k)
+        {
+            if (rules_[k].s.feed) continue;
+            drains += (drains.empty() ? "" : ", ") + rules_[k].s.name;
+            if (rules_[k].s.name == rule.s.recycle) rule.drain = static_cast<int>(k);
+        }
+        if (rule.drain < 0)
+            throw Error("particle feed " + rule.s.name + ": recycle " + rule.s.recycle + " is not a drain of the case;"
+                        " its drains: " + (drains.empty() ? "none" : drains));
+        rule.owed.assign(s.species.size(), 0.0);
+    }
 }
 
 template<int D>
@@ -80,24 +96,87 @@ double FluxRules<D>::uniform(Rule& r)
 }
 
 template<int D>
+bool FluxRules<D>::inZone(const FluxRuleSettings& r, const ParticleStore<D>& p, std::size_t i, double T) const
+{
+    const double x = p.positionAt(r.axis, i, T), t = r.zone*2*p.radius[i];
+    return r.hi ? x > settings_.domain.hi[r.axis] - t : x < settings_.domain.lo[r.axis] + t;
+}
+
+template<int D>
 std::vector<char> FluxRules<D>::leaving(const ParticleStore<D>& p, double T) const
 {
     std::vector<char> out(p.size(), 0);
     for (const auto& rule : rules_)
     {
         if (rule.s.feed) continue;
-        const auto& r = rule.s;
-        for (std::size_t i = 0; i < p.size(); ++i)
-        {
-            const double x = p.positionAt(r.axis, i, T), t = r.zone*2*p.radius[i];
-            out[i] |= r.hi ? x > settings_.domain.hi[r.axis] - t : x < settings_.domain.lo[r.axis] + t;
-        }
+        for (std::size_t i = 0; i < p.size(); ++i) out[i] |= inZone(rule.s, p, i, T);
     }
     return out;
 }
 
 template<int D>
-ParticleStore<D> FluxRules<D>::arriving(const ParticleStore<D>& p, double T)
+long FluxRules<D>::place(Rule& rule, int k, long n, Near& near, ParticleStore<D>& out, double T)
+{
+    const auto& r = rule.s;
+    const Species& sp = settings_.species[k];
+    const double R = sp.radius;
+    const auto [a, b] = zoneAlong(settings_, r, R);
+    long placed = 0, tries = 0;
+    while (placed < n && ++tries <= 1000*(n + 1))
+    {
+        std::array<double, D> c{};
+        for (int d = 0; d < D; ++d)
+            c[d] = d == r.axis ? a + (b - a)*uniform(rule)
+                               : settings_.domain.lo[d] + R + (settings_.domain.hi[d] - settings_.domain.lo[d] - 2*R)*uniform(rule);
+        bool free = true;
+        for (const auto& [q, rq] : near)
+        {
+            double d2 = 0;
+            for (int d = 0; d < D; ++d) d2 += (q[d] - c[d])*(q[d] - c[d]);
+            if (d2 < (R + rq)*(R + rq)*(1 + 1e-9)) { free = false; break; }
+        }
+        if (!free) continue;
+        std::array<double, D> v{};
+        for (int d = 0; d < D; ++d) v[d] = r.velocity[d];
+        out.add(c, v, R, sp.density, k, T);
+        near.emplace_back(c, R);
+        ++placed;
+    }
+    return placed;
+}
+
+template<int D>
+void FluxRules<D>::recycle(Rule& rule, const ParticleStore<D>& p, double T, const std::vector<char>& leave,
+                           Near& near, ParticleStore<D>& out)
+{
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        if (!leave[i]) continue;
+        int first = -1;                               // the first drain whose zone holds particle i
+        for (std::size_t k = 0; k < rules_.size() && first < 0; ++k)
+            if (!rules_[k].s.feed && inZone(rules_[k].s, p, i, T)) first = static_cast<int>(k);
+        if (first == rule.drain) rule.owed[p.species[i]] += 1;
+    }
+    double owed = 0;
+    for (std::size_t k = 0; k < rule.owed.size(); ++k)
+    {
+        rule.owed[k] -= static_cast<double>(place(rule, static_cast<int>(k), std::lround(rule.owed[k]), near, out, T));
+        owed += rule.owed[k];
+    }
+    const double limit = std::max(10.0, 0.01*static_cast<double>(p.size()));
+    if (owed > limit)
+    {
+        std::ostringstream os;
+        os << "particle feed " << rule.s.name << " (recycle " << rule.s.recycle << "): " << owed << " drained particles"
+           << " found no free spot in its zone at t = " << T << " s (more than " << limit << ", max(10, 1% of the "
+           << p.size() << " present)): its zone is packed; raise zone (" << rule.s.zone << " diameters), feed through"
+           << " another face, or raise the velocity away from the face";
+        throw Error(os.str());
+    }
+}
+
+template<int D>
+ParticleStore<D> FluxRules<D>::arriving(const ParticleStore<D>& p, double T, const std::vector<char>& leave)
 {
     ParticleStore<D> out;
     out.enableRotation(p.rotating);
@@ -105,50 +184,34 @@ ParticleStore<D> FluxRules<D>::arriving(const ParticleStore<D>& p, double T)
     {
         if (!rule.s.feed) continue;
         const auto& r = rule.s;
-        const Species& sp = settings_.species[r.species];
-        const double R = sp.radius, m = sp.density*sphereVolumeOfRadius(R);
-        rule.carry += r.massFlux*faceArea(settings_, r)*interval_/m;
-        const long n = static_cast<long>(std::floor(rule.carry));
-        rule.carry -= static_cast<double>(n);
-        const auto [a, b] = zoneAlong(settings_, r, R);
+        const double R = settings_.species[r.species].radius;
+        double reach = R;                             // the largest radius the rule may place
+        if (!r.recycle.empty()) for (const auto& sp : settings_.species) reach = std::max(reach, sp.radius);
+        const double t = r.zone*2*reach, face = r.hi ? settings_.domain.hi[r.axis] : settings_.domain.lo[r.axis];
+        const double lo = r.hi ? face - t : face, hi = r.hi ? face : face + t;   // every centre the rule may place
         // the particles near the zone (centre, radius), which a new one must not overlap
-        std::vector<std::pair<std::array<double, D>, double>> near;
+        Near near;
         for (std::size_t i = 0; i < p.size(); ++i)
         {
             const double x = p.positionAt(r.axis, i, T);
-            if (x > a - R - p.radius[i] && x < b + R + p.radius[i])
+            if (x > lo - reach - p.radius[i] && x < hi + reach + p.radius[i])
             {
                 std::array<double, D> c{};
                 for (int d = 0; d < D; ++d) c[d] = p.positionAt(d, i, T);
                 near.emplace_back(c, p.radius[i]);
             }
         }
-        long placed = 0, tries = 0;
-        while (placed < n)
-        {
-            if (++tries > 1000*(n + 1))
-                throw Error("particle feed " + r.name + ": placed " + std::to_string(placed) + " of " + std::to_string(n)
-                            + " particles in " + std::to_string(tries - 1) + " tries at t = " + std::to_string(T)
-                            + " s: its zone is full (the particles fed earlier have not left it): lower massFlux or"
-                              " raise zone or the velocity away from the face");
-            std::array<double, D> c{};
-            for (int d = 0; d < D; ++d)
-                c[d] = d == r.axis ? a + (b - a)*uniform(rule)
-                                   : settings_.domain.lo[d] + R + (settings_.domain.hi[d] - settings_.domain.lo[d] - 2*R)*uniform(rule);
-            bool free = true;
-            for (const auto& [q, rq] : near)
-            {
-                double d2 = 0;
-                for (int d = 0; d < D; ++d) d2 += (q[d] - c[d])*(q[d] - c[d]);
-                if (d2 < (R + rq)*(R + rq)*(1 + 1e-9)) { free = false; break; }
-            }
-            if (!free) continue;
-            std::array<double, D> v{};
-            for (int d = 0; d < D; ++d) v[d] = r.velocity[d];
-            out.add(c, v, R, sp.density, r.species, T);
-            near.emplace_back(c, R);
-            ++placed;
-        }
+        if (!r.recycle.empty()) { recycle(rule, p, T, leave, near, out); continue; }
+        const double m = settings_.species[r.species].density*sphereVolumeOfRadius(R);
+        rule.carry += r.massFlux*faceArea(settings_, r)*interval_/m;
+        const long n = static_cast<long>(std::floor(rule.carry));
+        rule.carry -= static_cast<double>(n);
+        const long placed = place(rule, r.species, n, near, out, T);
+        if (placed < n)
+            throw Error("particle feed " + r.name + ": placed " + std::to_string(placed) + " of " + std::to_string(n)
+                        + " particles in " + std::to_string(1000*(n + 1)) + " tries at t = " + std::to_string(T)
+                        + " s: its zone is full (the particles fed earlier have not left it): lower massFlux or"
+                          " raise zone or the velocity away from the face");
     }
     return out;
 }
@@ -157,7 +220,11 @@ template<int D>
 void FluxRules<D>::save(StateSink& w, const std::string& prefix) const
 {
     for (const auto& r : rules_)
-        w.put(prefix + "flux.rule." + r.s.name + ".state", std::vector<double>{r.carry, static_cast<double>(r.draws)});
+    {
+        std::vector<double> v{r.carry, static_cast<double>(r.draws)};
+        v.insert(v.end(), r.owed.begin(), r.owed.end());
+        w.put(prefix + "flux.rule." + r.s.name + ".state", v);
+    }
 }
 
 template<int D>
@@ -168,9 +235,13 @@ void FluxRules<D>::restore(const StateSource& src, const std::string& prefix)
         const std::string k = prefix + "flux.rule." + r.s.name + ".state";
         if (!src.has(k)) throw Error("state file " + src.path() + ": saved without particle rule " + r.s.name);
         const std::vector<double> v = src.get(k);
-        if (v.size() != 2) throw Error("state file " + src.path() + ": " + k + " needs 2 values");
+        if (v.size() != 2 + r.owed.size())
+            throw Error("state file " + src.path() + ": " + k + " needs " + std::to_string(2 + r.owed.size()) + " values"
+                        " (carry, draws" + (r.owed.empty() ? "" : ", the particles owed per species") + "), has "
+                        + std::to_string(v.size()));
         r.carry = v[0];
         r.draws = static_cast<std::uint64_t>(v[1]);
+        std::copy(v.begin() + 2, v.end(), r.owed.begin());
     }
 }
 

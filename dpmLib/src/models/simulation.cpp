@@ -117,8 +117,8 @@ void Simulation<D>::step()
     model_->advanceTo(time_);
     if (rules_ && steps_ % exchangeSteps_ == 0)
     {
-        const ParticleStore<D> arrive = rules_->arriving(p_, time_);
-        exchange(rules_->leaving(p_, time_), arrive);
+        const std::vector<char> leave = rules_->leaving(p_, time_);
+        exchange(leave, rules_->arriving(p_, time_, leave));
     }
 }
 

@@ -239,3 +239,116 @@ TEST(ParticleFlux, RestartMidFeedContinuesBitIdentically)
     EXPECT_EQ(a.inflow().count, b.inflow().count);
     EXPECT_GT(a.outflow().count, 20);       // 200/s over 0.22 s less the first transit: about 33 left
 }
+
+namespace {
+
+//- The hopper of above with its feed recycling the floor's drain instead of a mass flux.
+Settings recyclingHopper()
+{
+    Settings s = hopper(0.0);
+    s.fluxRules[0].recycle = "floor";
+    return s;
+}
+
+} // namespace
+
+// A feed that recycles a drain keeps the count: 40 particles fall through the 5 cm box, each that reaches
+// the floor's zone is fed back at the top at the same exchange (the zone is empty: every one fits), so
+// the count is 40 after every step, what arrives is what left (count and mass, exactly: the same masses
+// summed in the same order) and the budget closes to round-off.
+TEST(ParticleFlux, ARecyclingFeedKeepsTheCountAndTheMass)
+{
+    const Settings s = recyclingHopper();
+    InitialFill fill;
+    fill.nParticles = 40;
+    Simulation<2> sim = makeSimulation<2>(s, fill);
+    EnergyBudget<2> budget(sim);
+    double worst = 0;
+    std::size_t fewest = 40, most = 40;
+    for (int k = 1; k <= 3000; ++k)
+    {
+        sim.step();
+        fewest = std::min(fewest, sim.particles().size());
+        most = std::max(most, sim.particles().size());
+        worst = std::max(worst, std::fabs(budget.now().closureError));
+    }
+    EXPECT_EQ(fewest, 40u);
+    EXPECT_EQ(most, 40u);
+    EXPECT_GT(sim.outflow().count, 40);     // each fell 4.5 cm at least once in 0.3 s (free fall: 96 ms)
+    EXPECT_EQ(sim.inflow().count, sim.outflow().count);
+    EXPECT_EQ(sim.inflow().mass, sim.outflow().mass);
+    EXPECT_LT(worst, 1e-12);
+}
+
+// A recycling feed names one of the case's drains; another name is refused with the drains listed.
+TEST(ParticleFlux, RecyclingAnUnknownDrainIsRefused)
+{
+    Settings s = recyclingHopper();
+    s.fluxRules[0].recycle = "lid";
+    try { Simulation<2> sim(s, ParticleStore<2>{}); FAIL() << "no error"; }
+    catch (const Error& e)
+    {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("recycle lid is not a drain of the case; its drains: floor"), std::string::npos) << m;
+    }
+}
+
+namespace {
+
+//- A 1.01 cm x 5 cm box without gravity: a square packing of 3 x 10 disks resting on the floor fills the
+//  recycling feed's zone (3 diameters from the floor: no hole of a square packing holds a disk, nor the 0.1 mm left at the side), and n
+//  disks in rows of ten near the lid rise in the lid's drain (zone 4 diameters) at 1 m/s.
+Simulation<2> packedFeed(int n)
+{
+    Settings s = box2D(0.0101, 0.05);
+    s.deltaT = 1e-4;
+    FluxRuleSettings feed, drain;
+    feed.name = "floor";
+    feed.feed = true;
+    feed.hi = false;
+    feed.zone = 3;
+    feed.recycle = "lid";
+    drain.name = "lid";
+    drain.zone = 4;
+    s.fluxRules = {feed, drain};
+    ParticleStore<2> p;
+    const double R = s.species[0].radius, rho = s.species[0].density;
+    for (int row = 0; row < 3; ++row)
+        for (int c = 0; c < 10; ++c) p.add({R + 2*R*(1 + 1e-9)*c, R + 2*R*(1 + 1e-9)*row}, {0, 0}, R, rho, 0);
+    for (int c = 0; c < n; ++c) p.add({R*(1 + 2*(c % 10)), 0.05 - 1.5*R - 2.5*R*(c/10)}, {0, 1.0}, R, rho, 0);
+    return Simulation<2>(s, p);
+}
+
+} // namespace
+
+// Where the recycling feed's zone is packed the drained particles are owed to the next exchange, kept in
+// the restart state (sim.flux.rule.floor.state: carry, draws, then the particles owed of each species); owing
+// more than max(10, 1% of those present) stops the run naming the count and the settings to change.
+TEST(ParticleFlux, ARecyclingFeedWithoutRoomOwesThenStops)
+{
+    Simulation<2> few = packedFeed(5);
+    for (int k = 0; k < 10; ++k) few.step();       // the first exchange: the five leave, none fits
+    EXPECT_EQ(few.particles().size(), 30u);
+    EXPECT_EQ(few.outflow().count, 5);
+    EXPECT_EQ(few.inflow().count, 0);
+    MemoryState state;
+    few.save(state);
+    EXPECT_EQ(state.get("sim.flux.rule.floor.state").at(2), 5.0);
+    Simulation<2> again = packedFeed(0);
+    again.restore(state);
+    for (int k = 0; k < 10; ++k) again.step();     // still no room: still owed
+    MemoryState later;
+    again.save(later);
+    EXPECT_EQ(later.get("sim.flux.rule.floor.state").at(2), 5.0);
+    Simulation<2> ten = packedFeed(10);             // ten owed: at the limit, not beyond
+    try { for (int k = 0; k < 20; ++k) ten.step(); }
+    catch (const Error& e) { FAIL() << "ten owed is within the limit: " << e.what(); }
+    Simulation<2> eleven = packedFeed(11);
+    try { for (int k = 0; k < 10; ++k) eleven.step(); FAIL() << "no error"; }
+    catch (const Error& e)
+    {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("11 drained particles found no free spot"), std::string::npos) << m;
+        EXPECT_NE(m.find("raise zone"), std::string::npos) << m;
+    }
+}

@@ -70,7 +70,9 @@ struct SoftSphereSettings
 //- A particle inflow or outflow rule on one face of the domain box (docs/design/particleFlux.md).
 //  drain: particles whose centre lies within `zone` diameters of the face leave. feed: particles
 //  of `species` arrive in the zone at `massFlux` (kg per m^2 of the face and s; in 2-D per m^2 of
-//  the face times `depth`) moving at `velocity`, at random free spots drawn from `seed`.
+//  the face times `depth`) moving at `velocity`, at random free spots drawn from `seed`. A feed
+//  with `recycle` set feeds, instead of a mass flux, the particles the drain of that name took at
+//  the same exchange (each of the species it had; those that find no free spot are owed to the next).
 struct FluxRuleSettings
 {
     std::string name;
@@ -83,6 +85,7 @@ struct FluxRuleSettings
     std::array<double, 3> velocity{0, 0, 0};
     double depth = 0;                     // 2-D: the slab's depth (m) the flux's area is counted with
     std::uint64_t seed = 1;
+    std::string recycle;                  // feed: the drain whose particles it feeds back; "": massFlux
 };
 
 //- particleModel auto (models/modelChoice.hpp): the accuracy asked for and what the application

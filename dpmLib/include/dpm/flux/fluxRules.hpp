@@ -14,7 +14,8 @@ namespace dpm {
 //- The rules of a case, applied every Settings::fluxInterval by Simulation::exchange: the drains'
 //  flags, then the feeds' arrivals (none overlapping a particle, a wall or each other). A feed
 //  carries the fraction of a particle it owes to the next exchange; its random stream is a
-//  counter (splitmix64 of seed and draw), so that its state is two numbers.
+//  counter (splitmix64 of seed and draw), so that its state is two numbers (a recycling feed's
+//  also the particles per species it still owes).
 template<int D>
 class FluxRules
 {
@@ -27,15 +28,33 @@ public:
     double interval() const { return interval_; }
     //- One flag per particle of p (positions at time T): those in a drain's zone.
     std::vector<char> leaving(const ParticleStore<D>& p, double T) const;
-    //- The particles the feeds add at time T (p: the store after the drains' particles left).
-    ParticleStore<D> arriving(const ParticleStore<D>& p, double T);
+    //- The particles the feeds add at time T (p: the store at T; leave: leaving(p, T), whose
+    //  particles a recycling feed feeds back, each to the first drain whose zone holds it).
+    //  Arrivals avoid every particle of p, the leaving ones too (a recycled particle may
+    //  arrive where it left only once it has left). A recycling feed places what finds room
+    //  and owes the rest to the next exchange; owing more than max(10, 1% of p) stops the run.
+    ParticleStore<D> arriving(const ParticleStore<D>& p, double T, const std::vector<char>& leave);
     //- Restart entries by name: flux.rule.<name>.state (carry, draws).
     void save(StateSink& w, const std::string& prefix) const;
     void restore(const StateSource& r, const std::string& prefix);
 
 private:
-    struct Rule { FluxRuleSettings s; double carry = 0; std::uint64_t draws = 0; };
+    struct Rule
+    {
+        FluxRuleSettings s;
+        double carry = 0;
+        std::uint64_t draws = 0;
+        int drain = -1;                   // recycle: the index of the drain's rule
+        std::vector<double> owed;         // recycle: particles per species not placed yet
+    };
+    using Near = std::vector<std::pair<std::array<double, D>, double>>;
     double uniform(Rule& r);
+    bool inZone(const FluxRuleSettings& r, const ParticleStore<D>& p, std::size_t i, double T) const;
+    //- Places up to n particles of species k in the rule's zone, avoiding near (which grows);
+    //  the number placed: n, or fewer after 1000 (n + 1) tries.
+    long place(Rule& rule, int k, long n, Near& near, ParticleStore<D>& out, double T);
+    void recycle(Rule& rule, const ParticleStore<D>& p, double T, const std::vector<char>& leave,
+                 Near& near, ParticleStore<D>& out);
     const Settings& settings_;
     std::vector<Rule> rules_;
     double interval_;

@@ -116,7 +116,7 @@ case_test(dpmRun.hopperRecycle tests/cases/hopper ok
     --set constant/dpmProperties particleFlux/top/recycle floor
     --check "s['nParticles'] == 20 and s['particlesIn'] == s['particlesOut']"
     --check "s['particlesOut'] >= 40"
-    --check "s['massIn'] == s['massOut']"
+    --check "s['massIn'] == s['massOut'] and s['particlesOwed'] == 0 and s['particlesOwedMost'] == 0"
     --check "less(s['energy_maxClosureError'], 1e-12)")
 # A feed needs one of massFlux and recycle.
 case_test(dpmRun.hopperRecycleAndMassFlux tests/cases/hopper fail

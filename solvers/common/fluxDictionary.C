@@ -86,7 +86,7 @@ void dpmDictionary::readParticleFlux(const dictionary& dict, dpm::Settings& s, c
                 << " through the face) and drain (particles leave through it)" << exit(FatalIOError);
         }
         r.feed = type == "feed";
-        checkKeywords(rule, r.feed ? wordList({"type", "face", "patch", "zone", "species", "massFlux", "recycle", "velocity", "depth", "seed"})
+        checkKeywords(rule, r.feed ? wordList({"type", "face", "patch", "zone", "species", "massFlux", "recycle", "maxOwed", "velocity", "depth", "seed"})
                                    : wordList({"type", "face", "patch", "zone"}));
         if (rule.found("patch") == rule.found("face"))
         {
@@ -121,6 +121,7 @@ void dpmDictionary::readParticleFlux(const dictionary& dict, dpm::Settings& s, c
                     << " particles it feeds back)" << exit(FatalIOError);
             }
             r.recycle = rule.getOrDefault<word>("recycle", word::null);
+            r.maxOwed = rule.getOrDefault<scalar>("maxOwed", r.maxOwed);
             r.massFlux = rule.getOrDefault<scalar>("massFlux", 0);
             const vector v = rule.getOrDefault<vector>("velocity", Zero);
             r.velocity = {v.x(), v.y(), v.z()};

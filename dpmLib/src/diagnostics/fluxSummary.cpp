@@ -15,6 +15,9 @@ void addFluxSummary(Summary& s, const Simulation<D>& sim)
     s.add("massOut", out.mass);
     s.add("energyIn", in.energy());
     s.add("energyOut", out.energy());
+    if (!sim.fluxRules()->recycles()) return;
+    s.add("particlesOwed", sim.fluxRules()->owed());
+    s.add("particlesOwedMost", sim.fluxRules()->owedMost());
 }
 
 template void addFluxSummary(Summary&, const Simulation<2>&);

@@ -53,7 +53,9 @@ FluxRules<D>::FluxRules(const Settings& s)
         else if (!(r.zone > (r.feed ? 1 : 0)))
             os << what << ": zone = " << r.zone << " diameters must be > " << (r.feed ? 1 : 0);
         else if (r.feed && !known) os << what << ": species " << r.species << " is not one of the case's";
-        else if (r.feed && !r.recycle.empty()) {}     // checked below, once every rule is known
+        else if (r.feed && !r.recycle.empty() && !(r.maxOwed >= 0))
+            os << what << ": maxOwed = " << r.maxOwed << " must be >= 0 (a fraction of the particles present)";
+        else if (r.feed && !r.recycle.empty()) {}     // the drain is checked below, once every rule is known
         else if (r.feed && !(r.massFlux > 0)) os << what << ": massFlux = " << r.massFlux << " kg/(m2 s) must be > 0";
         else if (r.feed && D == 2 && !(r.depth > 0)) os << what << ": a 2-D feed needs the slab's depth (m) for its area";
         else if (r.feed)
@@ -163,16 +165,31 @@ void FluxRules<D>::recycle(Rule& rule, const ParticleStore<D>& p, double T, cons
         rule.owed[k] -= static_cast<double>(place(rule, static_cast<int>(k), std::lround(rule.owed[k]), near, out, T));
         owed += rule.owed[k];
     }
-    const double limit = std::max(10.0, 0.01*static_cast<double>(p.size()));
+    owedMost_ = std::max(owedMost_, this->owed());
+    const double limit = std::max(10.0, rule.s.maxOwed*static_cast<double>(p.size()));
     if (owed > limit)
     {
         std::ostringstream os;
         os << "particle feed " << rule.s.name << " (recycle " << rule.s.recycle << "): " << owed << " drained particles"
-           << " found no free spot in its zone at t = " << T << " s (more than " << limit << ", max(10, 1% of the "
-           << p.size() << " present)): its zone is packed; raise zone (" << rule.s.zone << " diameters), feed through"
-           << " another face, or raise the velocity away from the face";
+           << " found no free spot in its zone at t = " << T << " s (more than " << limit << ", max(10, maxOwed "
+           << rule.s.maxOwed << " x the " << p.size() << " present)): its zone is packed; raise zone (" << rule.s.zone
+           << " diameters) or maxOwed, feed through another face, or raise the velocity away from the face";
         throw Error(os.str());
     }
+}
+
+template<int D>
+double FluxRules<D>::owed() const
+{
+    double n = 0;
+    for (const auto& r : rules_) for (double k : r.owed) n += k;
+    return n;
+}
+
+template<int D>
+bool FluxRules<D>::recycles() const
+{
+    return std::any_of(rules_.begin(), rules_.end(), [](const Rule& r) { return !r.s.recycle.empty(); });
 }
 
 template<int D>

@@ -323,7 +323,7 @@ Simulation<2> packedFeed(int n)
 
 // Where the recycling feed's zone is packed the drained particles are owed to the next exchange, kept in
 // the restart state (sim.flux.rule.floor.state: carry, draws, then the particles owed of each species); owing
-// more than max(10, 1% of those present) stops the run naming the count and the settings to change.
+// more than max(10, 5% of those present: maxOwed's default) stops the run naming the count and the settings to change.
 TEST(ParticleFlux, ARecyclingFeedWithoutRoomOwesThenStops)
 {
     Simulation<2> few = packedFeed(5);

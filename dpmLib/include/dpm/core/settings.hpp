@@ -86,6 +86,7 @@ struct FluxRuleSettings
     double depth = 0;                     // 2-D: the slab's depth (m) the flux's area is counted with
     std::uint64_t seed = 1;
     std::string recycle;                  // feed: the drain whose particles it feeds back; "": massFlux
+    double maxOwed = 0.05;                // recycle: stop when more than max(10, this x the particles) are owed
 };
 
 //- particleModel auto (models/modelChoice.hpp): the accuracy asked for and what the application

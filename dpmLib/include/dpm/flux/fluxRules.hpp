@@ -32,8 +32,13 @@ public:
     //  particles a recycling feed feeds back, each to the first drain whose zone holds it).
     //  Arrivals avoid every particle of p, the leaving ones too (a recycled particle may
     //  arrive where it left only once it has left). A recycling feed places what finds room
-    //  and owes the rest to the next exchange; owing more than max(10, 1% of p) stops the run.
+    //  and owes the rest to the next exchange; owing more than max(10, maxOwed x the particles
+    //  of p) stops the run.
     ParticleStore<D> arriving(const ParticleStore<D>& p, double T, const std::vector<char>& leave);
+    //- The particles the recycling feeds owe now, and the most they owed at once in this run.
+    double owed() const;
+    double owedMost() const { return owedMost_; }
+    bool recycles() const;
     //- Restart entries by name: flux.rule.<name>.state (carry, draws).
     void save(StateSink& w, const std::string& prefix) const;
     void restore(const StateSource& r, const std::string& prefix);
@@ -58,6 +63,7 @@ private:
     const Settings& settings_;
     std::vector<Rule> rules_;
     double interval_;
+    double owedMost_ = 0;
 };
 
 } // namespace dpm

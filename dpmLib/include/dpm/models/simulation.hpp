@@ -87,6 +87,7 @@ public:
     const ParticleFlux& outflow() const { return outflow_; }
     //- Whether the case has inflow or outflow rules (Settings::fluxRules).
     bool hasFluxRules() const { return rules_ != nullptr; }
+    const FluxRules<D>* fluxRules() const { return rules_.get(); }
     //- Add a force applied with the others at the start of every step; returns it.
     ExternalForce<D>& addForce(std::unique_ptr<ExternalForce<D>> force);
 

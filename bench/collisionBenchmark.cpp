@@ -132,9 +132,26 @@ int oneCase(int argc, char** argv)
     return 0;
 }
 
+//- `collisionBenchmark repredict [threads...]`: only the re-prediction figures (default 1 and 2 threads).
+int repredictOnly(int argc, char** argv)
+{
+    std::vector<int> threads;
+    for (int k = 2; k < argc; ++k) threads.push_back(std::atoi(argv[k]));
+    if (threads.empty()) threads = {1, 2};
+    for (int t : threads)
+    {
+        double h = 0, nh = 0;
+        repredictCost(t, h, nh);
+        std::printf("repredictAll_N16000_ms_threads%d_horizonDT: %.4g\n", t, 1e3*h);
+        std::printf("repredictAll_N16000_ms_threads%d_noHorizon: %.4g\n", t, 1e3*nh);
+    }
+    return 0;
+}
+
 int main(int argc, char** argv)
 {
     if (argc > 1 && std::string(argv[1]) == "case") return oneCase(argc, argv);
+    if (argc > 1 && std::string(argv[1]) == "repredict") return repredictOnly(argc, argv);
     const int repeats = argc > 1 ? std::atoi(argv[1]) : 3;
     const bool quick = argc > 2 && std::string(argv[2]) == "quick";
     const double perParticle = quick ? 5 : 20;

@@ -12,6 +12,7 @@ set(DPM_UNIT_TESTS_ENGINE
     engine/engineTest
     engine/tcModelTest
     engine/storageOrderTest
+    engine/neighbourListTest
     engine/eventQueueTest
     engine/kineticTheoryTest
     coupling/overlapTest

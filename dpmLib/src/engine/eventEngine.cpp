@@ -7,6 +7,9 @@
 #include <chrono>
 #include <cmath>
 #include <sstream>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace dpm {
 
@@ -134,21 +137,53 @@ void HardSphereEngine<D, Rough>::setEvent(int i, const Candidate& c)
     evPartnerCount_[i] = c.partner >= 0 ? count_[c.partner] : 0;
 }
 
+// Every pair once (i's higher neighbours; the lists are symmetric), its time offered to both. Each
+// thread keeps its own best per particle; the merge takes the earliest, at equal times the lowest
+// partner code (a particle's own events first), so the result is the same for any thread count.
 template<int D, bool Rough>
 void HardSphereEngine<D, Rough>::predictAll(double horizon)
 {
     const auto t0 = std::chrono::steady_clock::now();
     const int n = static_cast<int>(p_.size());
+    int threads = 1;
+#ifdef _OPENMP
+    threads = omp_get_max_threads();
+#endif
+    if (static_cast<int>(pairBest_.size()) < threads) pairBest_.resize(threads);
     std::atomic<int> overlapI{-1};
-    #pragma omp parallel for schedule(static)
-    for (int i = 0; i < n; ++i)
+    #pragma omp parallel num_threads(threads)
     {
-        bool overlapped = false;
-        const Candidate c = bestEvent(i, horizon, overlapped);
-        if (overlapped) overlapI = i;
-        evTime_[i] = c.time;
-        evPartner_[i] = c.partner;
-        evPartnerCount_[i] = c.partner >= 0 ? count_[c.partner] : 0;
+        int t = 0;
+#ifdef _OPENMP
+        t = omp_get_thread_num();
+#endif
+        std::vector<Candidate>& best = pairBest_[t];
+        best.assign(n, Candidate{});
+        int overlapAt = -1;
+        #pragma omp for schedule(static) nowait
+        for (int i = 0; i < n; ++i)
+        {
+            const Hot& a = h_[i];
+            bool overlapped = false;
+            for (const int* k = nlist_.beginUpper(i); k != nlist_.end(i); ++k)
+            {
+                const int j = *k;
+                const double tc = pairTimeOf(a, h_[j], horizon, overlapped);
+                if (tc == never) continue;
+                if (earlier({tc, j}, best[i])) best[i] = {tc, j};
+                if (earlier({tc, i}, best[j])) best[j] = {tc, i};
+            }
+            if (overlapped) overlapAt = i;
+        }
+        if (overlapAt >= 0) overlapI = overlapAt;
+        #pragma omp barrier
+        #pragma omp for schedule(static)
+        for (int i = 0; i < n; ++i)
+        {
+            Candidate c = ownEvent(i, horizon);
+            for (int u = 0; u < threads; ++u) if (earlier(pairBest_[u][i], c)) c = pairBest_[u][i];
+            setEvent(i, c);
+        }
     }
     if (overlapI >= 0)
     {
@@ -161,7 +196,7 @@ void HardSphereEngine<D, Rough>::predictAll(double horizon)
         }
     }
     queue_.assign(evTime_, now_, horizon);
-    stats_.pairPredictions += static_cast<std::int64_t>(nlist_.totalEntries());
+    stats_.pairPredictions += static_cast<std::int64_t>(nlist_.totalEntries()/2);
     stats_.predictSeconds += secondsSince(t0);
 }
 

@@ -22,6 +22,13 @@ inline double secondsSince(std::chrono::steady_clock::time_point t0)
 
 struct Candidate { double time = never; int partner = noEvent; };
 
+//- The earlier of two candidates; at equal times the lower partner code (walls and the skin, < 0,
+//  before particles; then the lower index): the best of a set does not depend on the order seen.
+inline bool earlier(const Candidate& a, const Candidate& b)
+{
+    return a.time < b.time || (a.time == b.time && a.partner < b.partner);
+}
+
 } // namespace eventDetail
 
 using namespace eventDetail;
@@ -96,6 +103,7 @@ private:
     std::vector<Hot> h_;
     std::vector<std::array<double, D>> rb_;        // list centres (the particle's own events only)
     std::array<std::vector<double>, D> centres_;   // scratch for global list builds
+    std::vector<std::vector<Candidate>> pairBest_;   // predictAll: each thread's best per particle
     std::vector<double> evTime_;
     std::vector<int> evPartner_;
     std::vector<unsigned> evPartnerCount_, count_;

@@ -46,6 +46,7 @@ void NeighbourList<D>::init(const Box<D>& box, int n, int capacity, double maxRa
     cellOf_.assign(n, -1);
     list_.assign(static_cast<std::size_t>(n)*capacity_, -1);
     count_.assign(n, 0);
+    lower_.assign(n, 0);
     total_ = 0;
 }
 
@@ -160,7 +161,14 @@ template<int D>
 void NeighbourList<D>::add(int i, int j)
 {
     if (count_[i] == capacity_) overflow(i);
-    list_[static_cast<std::size_t>(i)*capacity_ + count_[i]++] = j;
+    int* first = list_.data() + static_cast<std::size_t>(i)*capacity_;
+    if (j < i)                      // into the lower part: its first higher entry moves to the end
+    {
+        first[count_[i]] = first[lower_[i]];
+        first[lower_[i]++] = j;
+    }
+    else first[count_[i]] = j;
+    ++count_[i];
     ++total_;
 }
 
@@ -171,7 +179,13 @@ void NeighbourList<D>::remove(int i, int j)
     int* last = first + count_[i] - 1;
     int* it = std::find(first, last + 1, j);
     if (it > last) return;
-    *it = *last;
+    if (it < first + lower_[i])     // from the lower part: its last entry fills the gap, the list's last fills that
+    {
+        int* lastLower = first + --lower_[i];
+        *it = *lastLower;
+        *lastLower = *last;
+    }
+    else *it = *last;
     --count_[i];
     --total_;
 }
@@ -199,6 +213,7 @@ void NeighbourList<D>::buildAll(const std::array<std::vector<double>, D>& c, con
             std::sort(found.begin(), found.end());
             std::copy(found.begin(), found.end(), list_.begin() + static_cast<std::size_t>(i)*capacity_);
             count_[i] = static_cast<int>(found.size());
+            lower_[i] = static_cast<int>(std::lower_bound(found.begin(), found.end(), i) - found.begin());
         }
     }
     if (overflowed >= 0) overflow(overflowed);
@@ -212,6 +227,7 @@ void NeighbourList<D>::relocate(int i, const std::array<double, D>& x, const std
     for (const int* k = begin(i); k != end(i); ++k) remove(*k, i);
     total_ -= count_[i];
     count_[i] = 0;
+    lower_[i] = 0;
     std::array<double, D> w{};
     for (int d = 0; d < D; ++d) { w[d] = x[d] + box_.wrapShift(d, x[d]); c_[d][i] = w[d]; }
     const int cell = cellIndex(w);

@@ -13,6 +13,8 @@ namespace dpm {
 //  local updates). When one particle leaves its sphere only its own entries are
 //  remade (relocate), in O(1), instead of every list. Lists hold at most
 //  `capacity` neighbours (the thesis's neighbour-list size); more is an error.
+//  Each list holds its lower indices (j < i) before its higher ones, so that every
+//  pair can be visited once without a test per entry (beginUpper).
 template<int D>
 class NeighbourList
 {
@@ -25,6 +27,8 @@ public:
 
     const int* begin(int i) const { return list_.data() + static_cast<std::size_t>(i)*capacity_; }
     const int* end(int i) const { return begin(i) + count_[i]; }
+    //- The first of i's neighbours with a higher index (those up to end(i)).
+    const int* beginUpper(int i) const { return begin(i) + lower_[i]; }
     std::size_t totalEntries() const { return total_; }
     int capacity() const { return capacity_; }
 
@@ -52,7 +56,7 @@ private:
     //  product. Tables of a few cells a direction, not one per cell, so they stay in L1.
     std::array<std::vector<std::array<int, 3>>, D> axisNeighbours_;
     std::array<std::vector<int>, D> axisCount_;
-    std::vector<int> list_, count_;
+    std::vector<int> list_, count_, lower_;      // lower_: entries j < i, first in i's list
 };
 
 //- Default list capacity: the most neighbours whose centres fit within the cutoff

@@ -25,6 +25,7 @@ HardSphereEngine<D, Rough>::HardSphereEngine(ParticleStore<D>& p, const Settings
     const int capacity = s.neighbourList.capacity > 0 ? s.neighbourList.capacity
         : defaultNeighbourCapacity(D, minRadius, maxRadius_, s.neighbourList.skin);
     nlist_.init(box_, n, capacity, maxRadius_, s.neighbourList.skin);
+    near_.resize(capacity);
     h_.resize(n);
     rb_.resize(n);
     order_.resize(n);
@@ -77,6 +78,24 @@ template<int D, bool Rough>
     return tref + dt <= horizon ? tref + dt : never;
 }
 
+// Branch-free: whether pairTimeOf can return a time (the pair approaches and its lower bound of the
+// root lies within the horizon, pairCollisionTime's rejections in the same arithmetic) or must see the
+// pair (it touches or overlaps). A list's pairs mostly fail it, and a test that fails half the time
+// at random costs a branch misprediction per pair.
+template<int D, bool Rough>
+[[gnu::always_inline]] inline bool HardSphereEngine<D, Rough>::mayMeet(const Hot& a, const Hot& b, double horizon) const
+{
+    const double tref = a.t > b.t ? a.t : b.t;
+    double rr = 0, rv = 0;
+    for (int d = 0; d < D; ++d)
+    {
+        const double dx = box_.minImage(d, (a.r[d] + a.v[d]*(tref - a.t)) - (b.r[d] + b.v[d]*(tref - b.t)));
+        rr += dx*dx; rv += dx*(a.v[d] - b.v[d]);
+    }
+    const double sigma = a.R + b.R, c = rr - sigma*sigma;
+    return (c <= 0.0) | ((rv < 0.0) & (c <= -2.0*rv*(horizon - tref)));
+}
+
 template<int D, bool Rough>
 double HardSphereEngine<D, Rough>::pairTime(int i, int j, double horizon, bool& overlapped) const
 {
@@ -123,6 +142,7 @@ Candidate HardSphereEngine<D, Rough>::bestEvent(int i, double horizon, bool& ove
     const Hot& a = h_[i];
     for (const int* k = nlist_.begin(i); k != nlist_.end(i); ++k)
     {
+        if (!mayMeet(a, h_[*k], horizon)) continue;
         const double tc = pairTimeOf(a, h_[*k], horizon, overlapped);
         if (tc < best.time) best = {tc, *k};
     }
@@ -159,15 +179,22 @@ void HardSphereEngine<D, Rough>::predictAll(double horizon)
 #endif
         std::vector<Candidate>& best = pairBest_[t];
         best.assign(n, Candidate{});
+        std::vector<int> near(nlist_.capacity());
         int overlapAt = -1;
         #pragma omp for schedule(static) nowait
         for (int i = 0; i < n; ++i)
         {
             const Hot& a = h_[i];
             bool overlapped = false;
+            int m = 0;
             for (const int* k = nlist_.beginUpper(i); k != nlist_.end(i); ++k)
             {
-                const int j = *k;
+                near[m] = *k;
+                m += mayMeet(a, h_[*k], horizon);
+            }
+            for (int q = 0; q < m; ++q)
+            {
+                const int j = near[q];
                 const double tc = pairTimeOf(a, h_[j], horizon, overlapped);
                 if (tc == never) continue;
                 if (earlier({tc, j}, best[i])) best[i] = {tc, j};
@@ -206,9 +233,15 @@ void HardSphereEngine<D, Rough>::predictAndImprove(int i, double horizon)
     Candidate best = ownEvent(i, horizon);
     bool overlapped = false;
     const Hot& a = h_[i];
+    int m = 0;                      // the pairs that may meet, in list order, without a branch each
     for (const int* k = nlist_.begin(i); k != nlist_.end(i); ++k)
     {
-        const int j = *k;
+        near_[m] = *k;
+        m += mayMeet(a, h_[*k], horizon);
+    }
+    for (int q = 0; q < m; ++q)
+    {
+        const int j = near_[q];
         const double tc = pairTimeOf(a, h_[j], horizon, overlapped);
         if (overlapped) overlapError(i, j, now_);
         if (tc == never) continue;

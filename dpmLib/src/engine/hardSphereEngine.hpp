@@ -55,6 +55,7 @@ private:
     struct Hot;
     double pairTimeOf(const Hot& a, const Hot& b, double horizon, bool& overlapped) const;
     double pairTime(int i, int j, double horizon, bool& overlapped) const;
+    bool mayMeet(const Hot& a, const Hot& b, double horizon) const;
     Candidate ownEvent(int i, double horizon) const;
     Candidate bestEvent(int i, double horizon, bool& overlapped) const;
     // event handling
@@ -103,6 +104,7 @@ private:
     std::vector<Hot> h_;
     std::vector<std::array<double, D>> rb_;        // list centres (the particle's own events only)
     std::array<std::vector<double>, D> centres_;   // scratch for global list builds
+    std::vector<int> near_;                          // predictAndImprove: one list's pairs that may meet
     std::vector<std::vector<Candidate>> pairBest_;   // predictAll: each thread's best per particle
     std::vector<double> evTime_;
     std::vector<int> evPartner_;

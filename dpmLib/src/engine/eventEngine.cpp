@@ -106,13 +106,18 @@ template<int D, bool Rough>
 Candidate HardSphereEngine<D, Rough>::ownEvent(int i, double horizon) const
 {
     Candidate best;
-    const double ti = h_[i].t, R = h_[i].R;
-    for (int w = 0; w < Box<D>::nWallsMax; ++w)
+    const double ti = h_[i].t, R = h_[i].R, h = horizon - ti;
+    for (int d = 0; d < D; ++d)
     {
-        if (!box_.hasWall(w)) continue;
-        const int d = w/2;
-        const double dt = wallCollisionTime(box_.wallDistance(w, h_[i].r[d]) - R,
-                                            Box<D>::wallApproach(w, h_[i].v[d]));
+        // only the wall the particle moves towards can be hit (none when it stands still), and
+        // only if its gap is within reach of the horizon: a margin over |v| h, the horizon's
+        // own test below deciding (most particles are far from the walls: no division)
+        const double v = h_[i].v[d];
+        if (box_.periodic[d] || v == 0.0) continue;
+        const int w = v > 0.0 ? 2*d + 1 : 2*d;
+        const double gap = box_.wallDistance(w, h_[i].r[d]) - R;
+        if (gap > std::fabs(v)*h*(1.0 + 1e-12)) continue;
+        const double dt = wallCollisionTime(gap, Box<D>::wallApproach(w, v));
         if (ti + dt < best.time) best = {ti + dt, wallCode(w)};
     }
     if (s_.neighbourList.rebuildOnSkinExit)
@@ -124,7 +129,6 @@ Candidate HardSphereEngine<D, Rough>::ownEvent(int i, double horizon) const
             dd += x*x; dv += x*v; vv += v*v;
         }
         // |d + v h| <= |d| + |v| h, and (|d| + |v| h)^2 <= 2 (dd + vv h^2): no sqrt needed
-        const double h = horizon - ti;
         if (2.0*(dd + vv*h*h) >= halfSkin2_)
         {
             const double dt = exitTime(dd, dv, vv, halfSkin2_);

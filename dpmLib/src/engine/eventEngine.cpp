@@ -128,8 +128,11 @@ Candidate HardSphereEngine<D, Rough>::ownEvent(int i, double horizon) const
             const double x = h_[i].r[d] - rb_[i][d], v = h_[i].v[d];
             dd += x*x; dv += x*v; vv += v*v;
         }
-        // |d + v h| <= |d| + |v| h, and (|d| + |v| h)^2 <= 2 (dd + vv h^2): no sqrt needed
-        if (2.0*(dd + vv*h*h) >= halfSkin2_)
+        // |d + v t|^2 is convex in t: from inside its sphere a particle leaves it within the
+        // horizon only if it is outside at the horizon (a margin for round-off; exitTime and the
+        // horizon's test decide). One that starts outside leaves for good at exitTime's later root,
+        // after the horizon when it is back inside at the horizon.
+        if (dd + (2.0*dv + vv*h)*h >= halfSkin2_*(1.0 - 1e-9))
         {
             const double dt = exitTime(dd, dv, vv, halfSkin2_);
             if (ti + dt < best.time) best = {ti + dt, skinEvent};

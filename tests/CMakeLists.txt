@@ -7,6 +7,7 @@ include(GoogleTest)
 set(DPM_UNIT_TESTS_ENGINE
     core/boxTest
     core/initialParticlesTest
+    core/threadsTest
     engine/collisionTest
     engine/dynamicsTest
     engine/engineTest

@@ -1,5 +1,6 @@
 // Reading constant/dpmProperties into dpm::Settings and dpm::InitialFill.
 #include "dpmDictionary.H"
+#include "dpm/core/threads.hpp"
 #include "Enum.H"
 #include "Switch.H"
 #include "vectorList.H"
@@ -287,6 +288,8 @@ dpm::Settings Foam::dpmDictionary::readSettings
             << "nThreads " << s.nThreads << " in " << dict.name()
             << " must be >= 0 (0: OMP_NUM_THREADS or all cores)" << exit(FatalIOError);
     }
+    const std::string spin = dpm::idleThreadWarning(s.nThreads);
+    if (!spin.empty()) WarningInFunction << spin << endl;
     checkTimeStep(s);
     return s;
 }

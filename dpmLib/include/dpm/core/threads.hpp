@@ -1,0 +1,17 @@
+// The threads of the parallel parts (OpenMP) and how they wait between them.
+#pragma once
+#include <string>
+
+namespace dpm {
+
+//- The threads the re-prediction will use: nThreads (> 0), or OpenMP's default (OMP_NUM_THREADS or all cores).
+int effectiveThreads(int nThreads);
+
+//- With more than one thread and OpenMP's idle threads spinning (OMP_WAIT_POLICY not passive), a warning
+//  naming the setting: an idle spinning thread burns its core between the parallel parts of each step,
+//  which on a shared machine slows everything else (measured on the bubbling bed, 2 threads beside two
+//  other runs: 6.7-6.9 CPU s for 4.9-5.1 wall s against 3.5-3.6 CPU s for 3.6-3.7 wall s passive).
+//  "" otherwise.
+std::string idleThreadWarning(int nThreads);
+
+} // namespace dpm

@@ -17,6 +17,8 @@ start of its own. Measures over [T0, end] (T0 default 2 s):
                               velocity change over one sample interval and over 50 ms
 The uncertainty is the standard error of the W-s window values (W default 1 s, longer than the pressure
 signal's correlation time, about 0.3 s); for pearson the standard error over the tracers.
+--with EARLIER.csv (repeatable): the cells of an earlier comparison's CSV join those run here (a cell
+given both ways: the run's), so that cells run in different sessions make one table.
 Writes PREFIX.md, PREFIX.csv and PREFIX.png (default dragLaws)."""
 import argparse, csv, os, sys
 
@@ -156,7 +158,7 @@ def check(st, cells):
             return 'not run', ''
         v, u = val(*key)
         inside = lo - 2*u <= v <= hi + 2*u
-        per = ' '.join(f'{r:.3f}' for r in cells[key][0][m + 'All'])
+        per = ' '.join(f'{r:.3f}' for r in cells[key][0].get(m + 'All', [])) or "from an earlier comparison's CSV"
         other = ', '.join(f'{k} {cells[key][0][k]:.3f}' for k in ('pearsonGas', 'pearson', 'pearson50ms') if k != m)
         return ('holds' if inside else 'differs'), f'{v:.3f} +- {u:.2g} (tracers: {per}; {other}) against {lo:g} to {hi:g}'
     sys.exit(f'compare.py: thesis/chapter4.csv: unknown kind {kind}')
@@ -168,6 +170,8 @@ def main():
     ap.add_argument('--window', type=float, default=1.0)
     ap.add_argument('--to', dest='t1', type=float, default=None, help='window end (default: each run\'s end)')
     ap.add_argument('--out', default='dragLaws')
+    ap.add_argument('--with', dest='earlier', action='append', default=[],
+                    help="an earlier comparison's CSV (PREFIX.csv), its cells joining these")
     ap.add_argument('cases', nargs='*')
     a = ap.parse_args()
     cells, rows = {}, []
@@ -182,6 +186,7 @@ def main():
             rows.append({'cell': name, 'law': law, 'umf': k, 'set': cset, 'measure': key, 'unit': unit,
                          'ours': got[0][key], 'uncertainty': got[1][key], 'window': got[0]['window'],
                          'windows': got[2], 'folder': folder})
+    add_earlier(a.earlier, cells, rows)
     if not cells:
         sys.exit('compare.py: no cell has results yet (./Allrun <cell> first)')
     md = ['# Drag laws (thesis chapter 4)', '',
@@ -213,6 +218,20 @@ def main():
     figure(a.out + '.png', cells)
     print('\n'.join(md))
     print(f'wrote {a.out}.md, {a.out}.csv, {a.out}-statements.csv, {a.out}.png')
+
+
+def add_earlier(paths, cells, rows):
+    """The cells of earlier comparisons' CSVs (rows as written by main) not among cells."""
+    run_here = set(cells)
+    for path in paths:
+        for r in csv.DictReader(open(path)):
+            key = (r['law'], int(r['umf']), r['set'])
+            if key in run_here:
+                continue
+            values, errors = cells.setdefault(key, ({'window': r['window']}, {}))
+            values[r['measure']] = float(r['ours'])
+            errors[r['measure']] = float(r['uncertainty'])
+            rows.append(r)
 
 
 def figure(path, cells):

@@ -132,6 +132,24 @@ case_test(dpmRun.hopperFluxTooLarge tests/cases/hopper fail
 case_test(dpmRun.hopperUnknownFace tests/cases/hopper fail
     --set constant/dpmProperties particleFlux/top/face zMax
     --log "face zMax .* is not a face of the 2-D box" --log "xMin")
+# minco gDT: the normal speed gravity gives in one step, |g| DT = 9.81e-4 m/s here (10 times the
+# tutorial's 1e-4). The bed settles within the same packing bounds as dpmRun.settlingBed (measured mass
+# centre 4.52 mm against 4.56 with 1e-4, 0.8% lower), keeps fluctuations below minco^2 (measured
+# 0.06 minco^2) and needs fewer collisions to rest (measured 5.86e6 against 8.86e6 with 1e-4: the
+# bound of 0.8 times the tutorial's count leaves the scatter of a changed trajectory).
+case_test(dpmRun.settlingBedMincoGDT settlingBed ok
+    --set constant/dpmProperties collision/minco gDT
+    --log "minco gDT: 0.000981 m/s"
+    --check "between(0.80, s['nParticles']*pi/4*d**2/(L[0]*2*s['bedMassCentre']), pi/(2*sqrt(3)))"
+    --check "less(s['granularTemperatureEnd'], (9.81*1e-4)**2)"
+    --check "less(s['collisions'], 0.8*8.86e6)")
+# minco gDT without gravity, and a word that is not gDT, are refused naming what minco takes.
+case_test(dpmRun.granularGasMincoGDTWithoutGravity granularGas fail
+    --set constant/dpmProperties collision/minco gDT
+    --log "minco gDT in .* needs gravity")
+case_test(dpmRun.settlingBedMincoUnknownWord settlingBed fail
+    --set constant/dpmProperties collision/minco fast
+    --log "minco fast in .*: give a normal speed .* or gDT")
 # Settling bed (settlingBed, 0.3 s): the beads come to rest.
 case_test(dpmRun.settlingBed settlingBed ok
     # the settled bed's solids area fraction, its particles' area over width x twice the mass

@@ -258,7 +258,17 @@ dpm::Settings Foam::dpmDictionary::readSettings
     checkKeywords(coll, {"particleParticle", "particleWall", "minco", "maxCollisionsPerParticleStep", "tcModel"});
     s.particleParticle = readCollisionCoefficients(coll.subDict("particleParticle"));
     s.particleWall = readCollisionCoefficients(coll.subDict("particleWall"));
-    s.minco = readInRange(coll, "minco", 0, GREAT, 1e-4, false);
+    // minco gDT: the normal speed gravity gives in one step, |g| deltaT (set once both are known)
+    const entry* mincoEntry = coll.findEntry("minco", keyType::LITERAL);
+    const bool mincoGDT = mincoEntry && mincoEntry->isStream() && mincoEntry->stream().size()
+        && mincoEntry->stream()[0].isWord();
+    if (mincoGDT && mincoEntry->stream()[0].wordToken() != "gDT")
+    {
+        FatalIOErrorInFunction(coll)
+            << "minco " << mincoEntry->stream()[0].wordToken() << " in " << coll.name() << ": give a normal"
+            << " speed (m/s) or gDT (|g| deltaT, the speed gravity gives in one step)" << exit(FatalIOError);
+    }
+    if (!mincoGDT) s.minco = readInRange(coll, "minco", 0, GREAT, 1e-4, false);
     s.maxCollisionsPerParticleStep = readInRange(coll, "maxCollisionsPerParticleStep", 1, GREAT, 1e4, false);
     if (coll.found("tcModel"))
     {
@@ -281,6 +291,17 @@ dpm::Settings Foam::dpmDictionary::readSettings
             << exit(FatalError);
     }
     s.deltaT = deltaT;
+    if (mincoGDT)
+    {
+        s.minco = mag(g)*deltaT;
+        if (!(s.minco > 0))
+        {
+            FatalIOErrorInFunction(coll)
+                << "minco gDT in " << coll.name() << " needs gravity (|g| = " << mag(g) << "): give a speed (m/s)"
+                << exit(FatalIOError);
+        }
+        Info<< "minco gDT: " << s.minco << " m/s (|g| " << mag(g) << " m/s2 x deltaT " << deltaT << " s)" << endl;
+    }
     s.nThreads = dict.getOrDefault<label>("nThreads", 0);
     if (s.nThreads < 0)
     {

@@ -177,8 +177,10 @@ void NeighbourList<D>::remove(int i, int j)
 {
     int* first = list_.data() + static_cast<std::size_t>(i)*capacity_;
     int* last = first + count_[i] - 1;
-    int* it = std::find(first, last + 1, j);
-    if (it > last) return;
+    int* const mid = first + lower_[i];             // j is looked for in its part only
+    int* const end = j < i ? mid : last + 1;
+    int* it = std::find(j < i ? first : mid, end, j);
+    if (it == end) return;
     if (it < first + lower_[i])     // from the lower part: its last entry fills the gap, the list's last fills that
     {
         int* lastLower = first + --lower_[i];

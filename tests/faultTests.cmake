@@ -93,11 +93,13 @@ set_tests_properties(hardSphereFoam.restartFaults PROPERTIES LABELS case TIMEOUT
 # a 1,000-particle bed at 40 u_mf (12 m/s, three times the terminal velocity 4.1 m/s) reaches
 # the lid 0.39 m up after about 0.1 s (measured 0.1029 s with the tutorial's eq. 2.48 void
 # fraction, 0.0619 s with virtualDepth's denser dilute cells); the run warns with the count,
-# the inflow and the terminal velocity, and the summary's maxParticlesAtOutlet counts them.
+# the inflow and the terminal velocity and names the drain that would take them out, and the
+# summary's maxParticlesAtOutlet counts them.
 case_test(hardSphereFoam.particlesAtOutletWarn bubblingBed ok --args 0.12
     --set ${P} initialParticles/nParticles 1000
     --set ${P} initialParticles/region "{ min (0 0 0)@SEMI@ max (0.1 0.02 0.00949)@SEMI@ }"
     --set ${P} diagnostics/tracers "(0 500)"
     --set ${P} coupling/inlet/uMfMultiple 40
     --log "particles reach the outlet patch outlet at t = .* it is a wall for particles .* Is the inflow \\([0-9.]+ m/s\\) above the terminal velocity \\([0-9.]+ m/s\\)"
+    --log "A drain \\(particleFlux \\{ lid \\{ type drain. patch outlet. \\} \\}\\) takes them out"
     --check "s['maxParticlesAtOutlet'] >= 1")

@@ -59,10 +59,13 @@ void dpmCouplingOf<D>::checkStall(long long collisions, double wallSeconds)
             outletWarned_ = n;
             WarningInFunction
                 << label(n) << " particles reach the outlet patch " << mesh_.boundary()[coupling_.outletPatch].name()
-                << " at t = " << phase_.now() << " s: it is a wall for particles (particle outflow is not"
-                << " implemented), so they pile up against it. Is the inflow ("
+                << " at t = " << phase_.now() << " s: it is a wall for particles (no particleFlux drain on"
+                << " it), so they pile up against it. Is the inflow ("
                 << inlet_.superficial(phase_.now()) << " m/s) above the terminal velocity ("
-                << phase_.uTerminal() << " m/s)? (warned again when the count doubles)" << endl;
+                << phase_.uTerminal() << " m/s), or is a packed plug held against it (a closed bed"
+                << " started at full flow)? A drain (particleFlux { lid { type drain; patch "
+                << mesh_.boundary()[coupling_.outletPatch].name() << "; } }) takes them out"
+                << " (warned again when the count doubles)" << endl;
         }
     }
     const bool warm = steps_ > 10;

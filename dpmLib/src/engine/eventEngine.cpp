@@ -96,6 +96,21 @@ template<int D, bool Rough>
     return (c <= 0.0) | ((rv < 0.0) & (c <= -2.0*rv*(horizon - tref)));
 }
 
+// The entries of [first, last) that mayMeet a, in list order, into out; their number. The test's
+// outcome is added, not branched on.
+template<int D, bool Rough>
+inline int HardSphereEngine<D, Rough>::nearPairs(const Hot& a, const int* first, const int* last, double horizon,
+                                                 int* out) const
+{
+    int m = 0;
+    for (const int* k = first; k != last; ++k)
+    {
+        out[m] = *k;
+        m += mayMeet(a, h_[*k], horizon);
+    }
+    return m;
+}
+
 template<int D, bool Rough>
 double HardSphereEngine<D, Rough>::pairTime(int i, int j, double horizon, bool& overlapped) const
 {
@@ -193,12 +208,7 @@ void HardSphereEngine<D, Rough>::predictAll(double horizon)
         {
             const Hot& a = h_[i];
             bool overlapped = false;
-            int m = 0;
-            for (const int* k = nlist_.beginUpper(i); k != nlist_.end(i); ++k)
-            {
-                near[m] = *k;
-                m += mayMeet(a, h_[*k], horizon);
-            }
+            const int m = nearPairs(a, nlist_.beginUpper(i), nlist_.end(i), horizon, near.data());
             for (int q = 0; q < m; ++q)
             {
                 const int j = near[q];
@@ -240,12 +250,7 @@ void HardSphereEngine<D, Rough>::predictAndImprove(int i, double horizon)
     Candidate best = ownEvent(i, horizon);
     bool overlapped = false;
     const Hot& a = h_[i];
-    int m = 0;                      // the pairs that may meet, in list order, without a branch each
-    for (const int* k = nlist_.begin(i); k != nlist_.end(i); ++k)
-    {
-        near_[m] = *k;
-        m += mayMeet(a, h_[*k], horizon);
-    }
+    const int m = nearPairs(a, nlist_.begin(i), nlist_.end(i), horizon, near_.data());
     for (int q = 0; q < m; ++q)
     {
         const int j = near_[q];

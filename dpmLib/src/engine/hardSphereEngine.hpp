@@ -56,6 +56,7 @@ private:
     double pairTimeOf(const Hot& a, const Hot& b, double horizon, bool& overlapped) const;
     double pairTime(int i, int j, double horizon, bool& overlapped) const;
     bool mayMeet(const Hot& a, const Hot& b, double horizon) const;
+    int nearPairs(const Hot& a, const int* first, const int* last, double horizon, int* out) const;
     Candidate ownEvent(int i, double horizon) const;
     Candidate bestEvent(int i, double horizon, bool& overlapped) const;
     // event handling

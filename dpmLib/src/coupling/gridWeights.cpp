@@ -68,19 +68,12 @@ std::array<int, D> internalFaceCounts(const FluidGrid<D>& g, int normal)
     return m;
 }
 
-//- Face stencils normal to a direction need two cells along it and no periodicity.
 template<int D>
-void checkFaceDirection(const FluidGrid<D>& g, int normal)
+InterpolationStencil<D> faceStencil(const FluidGrid<D>& g, const typename FluidGrid<D>::Point& x, int normal)
 {
     if (g.periodic[normal] || g.n[normal] < 2)
         throw Error("faceStencil: direction " + std::to_string(normal)
                     + " needs at least two cells and no periodicity");
-}
-
-template<int D>
-InterpolationStencil<D> faceStencil(const FluidGrid<D>& g, const typename FluidGrid<D>::Point& x, int normal)
-{
-    checkFaceDirection(g, normal);
     // internal faces normal to `normal` at lo + (k + 1) h; cell centres across
     std::array<AxisWeights, D> w{};
     for (int d = 0; d < D; ++d)
@@ -96,8 +89,7 @@ template<int D>
 void FaceWeights<D>::build(const FluidGrid<D>& g, const typename FluidGrid<D>::Coordinates& r)
 {
     const std::size_t n = r[0].size();
-    for (int d = 0; d < D; ++d) { stencil_[d].resize(n); checkFaceDirection(g, d); }   // no throw in the loop
-    #pragma omp parallel for schedule(static)               // each particle's own stencils
+    for (int d = 0; d < D; ++d) stencil_[d].resize(n);
     for (std::size_t p = 0; p < n; ++p)
     {
         std::array<double, D> x{};
@@ -115,7 +107,6 @@ void GridWeights<D>::build(const FluidGrid<D>& g, const typename FluidGrid<D>::C
             throw Error("GridWeights: " + std::to_string(r[d].size()) + " coordinates in direction "
                         + std::to_string(d) + " for " + std::to_string(n) + " particles");
     stencil_.resize(n);
-    #pragma omp parallel for schedule(static)
     for (std::size_t p = 0; p < n; ++p)
     {
         std::array<double, D> x{};
@@ -128,7 +119,6 @@ template<int D>
 void GridWeights<D>::buildAt(const FluidGrid<D>& g, const ParticleStore<D>& ps, double T)
 {
     stencil_.resize(ps.size());
-    #pragma omp parallel for schedule(static)
     for (std::size_t p = 0; p < ps.size(); ++p)
     {
         std::array<double, D> x{};

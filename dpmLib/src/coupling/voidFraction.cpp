@@ -7,9 +7,6 @@
 #include <cmath>
 #include <string>
 #include <utility>
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 namespace dpm {
 
@@ -270,14 +267,6 @@ private:
     std::vector<double> prim_, pxy_, pxz_, pyz_;
 };
 
-//- One thread's particles' overlaps: per entry the cell, measure and fraction, per particle its count.
-struct OverlapChunk
-{
-    std::vector<int> cell;
-    std::vector<double> measure, fraction;
-    std::vector<std::size_t> count;
-};
-
 template<int D, class Position>
 void voidFractionImpl(const FluidGrid<D>& g, std::size_t nP, Position&& position,
                       const std::vector<double>& radius, VoidFractionField& out)
@@ -287,42 +276,18 @@ void voidFractionImpl(const FluidGrid<D>& g, std::size_t nP, Position&& position
     auto& w = out.weights;
     w.clear();
     w.start.reserve(nP + 1);
-    // the overlaps (the costly part) on the threads, each a contiguous range of particles ...
-    int threads = 1;
-#ifdef _OPENMP
-    threads = omp_get_max_threads();
-#endif
-    std::vector<OverlapChunk> chunks(threads);
-    #pragma omp parallel num_threads(threads)
+    OverlapKernel<D> kernel(g);
+    for (std::size_t p = 0; p < nP; ++p)
     {
-        int t = 0;
-#ifdef _OPENMP
-        t = omp_get_thread_num();
-#endif
-        const std::size_t lo = nP*t/threads, hi = nP*(t + 1)/threads;
-        OverlapChunk& c = chunks[t];
-        OverlapKernel<D> kernel(g);
-        for (std::size_t p = lo; p < hi; ++p)
+        std::array<double, D> x{};
+        for (int d = 0; d < D; ++d) x[d] = position(d, p);
+        kernel.particle(x, radius[p], [&](int cell, double measure, double fraction)
         {
-            std::array<double, D> x{};
-            for (int d = 0; d < D; ++d) x[d] = position(d, p);
-            const std::size_t before = c.cell.size();
-            kernel.particle(x, radius[p], [&](int cell, double measure, double fraction)
-            {
-                c.cell.push_back(cell);
-                c.measure.push_back(measure);
-                c.fraction.push_back(fraction);
-            });
-            c.count.push_back(c.cell.size() - before);
-        }
-    }
-    // ... then summed in particle order, as on one thread: the same result for any thread count
-    for (const OverlapChunk& c : chunks)
-    {
-        for (std::size_t k = 0; k < c.cell.size(); ++k) out.solids[c.cell[k]] += c.measure[k];
-        w.cell.insert(w.cell.end(), c.cell.begin(), c.cell.end());
-        w.fraction.insert(w.fraction.end(), c.fraction.begin(), c.fraction.end());
-        for (std::size_t n : c.count) w.start.push_back(w.start.back() + n);
+            out.solids[cell] += measure;
+            w.cell.push_back(cell);
+            w.fraction.push_back(fraction);
+        });
+        w.start.push_back(w.cell.size());
     }
     out.solidsFraction.resize(nC);
     out.eps.resize(nC);

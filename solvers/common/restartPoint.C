@@ -12,17 +12,26 @@ const wordList& restartPoint::gasFields()
 }
 
 
+const wordList& restartPoint::newRunFields()
+{
+    static const wordList names({"U", "p"});
+    return names;
+}
+
+
 wordList restartPoint::missing(const fileName& dir)
 {
     const fileName state = dir/"uniform"/"dpmState.h5";
     // a directory a run wrote has uniform/time (OpenFOAM), the state or its .tmp
     const bool written = isFile(dir/"uniform"/"time") || isFile(state) || isFile(state + ".tmp");
     wordList lacks;
-    if (!written) return lacks;
-    for (const word& f : gasFields())
+    // the start of a new run needs U and p; a run killed before it wrote uniform/time can
+    // leave a directory that holds neither, or only some fields, and is no start either
+    for (const word& f : (written ? gasFields() : newRunFields()))
     {
         if (!isFile(dir/f) && !isFile(dir/f + ".gz")) lacks.append(f);
     }
+    if (!written) return lacks;
     if (!isFile(state)) lacks.append(isFile(state + ".tmp") ? "uniform/dpmState.h5 (only its .tmp)" : "uniform/dpmState.h5");
     return lacks;
 }

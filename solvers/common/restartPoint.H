@@ -15,9 +15,12 @@ namespace restartPoint
 //- The gas fields every write time holds and a restart reads.
 const wordList& gasFields();
 
+//- The gas fields the start of a new run reads (the others are computed).
+const wordList& newRunFields();
+
 //- What the time directory `dir` lacks to be a restart point (gas fields,
 //  uniform/dpmState.h5). Empty when it is complete, or when it is the start of a new
-//  run (fields only: no uniform/time and no state file, as 0/).
+//  run (no uniform/time and no state file, as 0/, but every field of newRunFields()).
 wordList missing(const fileName& dir);
 
 //- The run's Time, as createTime.H, but a time directory that a stopped or killed run

@@ -7,6 +7,9 @@
 #                       skips it with a warning naming it and restarts from 0.002; the
 #                       series it writes again are those of the first run, row for row
 #   incompleteExplicit  the same with startTime 0.004: refused, naming what it lacks
+#   killedBeforeTime    0.006 holds only alpha, no uniform/time (a kill before the time's
+#                       write began, as CI once met): latestTime skips it, naming U and p,
+#                       and starts from 0.004 (nothing to do there: output intact)
 #   missingAlpha        0.004 without alpha (startTime 0.004): refused, never defaulted
 #   missingAlphaPhi     0.004 without alphaPhi (startTime 0.004): refused
 #   copiedState         0.002's state copied into 0.004: refused, naming both times
@@ -85,6 +88,8 @@ PY
 fi
 scenario incompleteExplicit 1 "time directory 0.004 of .* \(startFrom startTime in system/controlDict\) is not a complete restart point: it lacks .*dpmState.h5 \(only its .tmp\)" yes \
     'mv 0.004/uniform/dpmState.h5 0.004/uniform/dpmState.h5.tmp && set_entry . system/controlDict startFrom startTime && set_entry . system/controlDict startTime 0.004'
+scenario killedBeforeTime 0 "skipping time directory 0.006, not a complete restart point \(it lacks 2\(U p\)\)" yes \
+    'mkdir 0.006 && cp 0.004/alpha 0.006/'
 scenario missingAlpha 1 "is not a complete restart point: it lacks 1\(alpha\)" yes \
     'rm 0.004/alpha && set_entry . system/controlDict startFrom startTime && set_entry . system/controlDict startTime 0.004'
 scenario missingAlphaPhi 1 "is not a complete restart point: it lacks 1\(alphaPhi\)" yes \

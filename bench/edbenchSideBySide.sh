@@ -29,11 +29,12 @@ done
 export OMP_NUM_THREADS=1
 echo "load average at start: $(cut -d' ' -f1-3 /proc/loadavg)"
 
-# name dimension phi skin/d (ours: tuned per density, docs/benchmarks.md)
-cases="disks_phi0.5 2 0.5 0.7
-disks_phi0.7 2 0.7 0.4
-spheres3D_phi0.3 3 0.3 0.5
-spheres3D_phi0.5 3 0.5 0.3"
+# name dimension phi skin/d (ours: the best of bench/skinScan.sh per density, 2026-12-22,
+# docs/benchmarks.md; before, 0.7, 0.4, 0.5 and 0.3)
+cases="disks_phi0.5 2 0.5 1.1
+disks_phi0.7 2 0.7 0.8
+spheres3D_phi0.3 3 0.3 0.7
+spheres3D_phi0.5 3 0.5 0.6"
 
 declare -A oursRates edRates baseRates
 for ((r = 1; r <= repeats; ++r)); do

@@ -302,13 +302,15 @@ dpm::Settings Foam::dpmDictionary::readSettings
         }
         Info<< "minco gDT: " << s.minco << " m/s (|g| " << mag(g) << " m/s2 x deltaT " << deltaT << " s)" << endl;
     }
-    s.nThreads = dict.getOrDefault<label>("nThreads", 0);
+    const bool threadsGiven = dict.found("nThreads");
+    s.nThreads = dict.getOrDefault<label>("nThreads", dpm::defaultThreads());
     if (s.nThreads < 0)
     {
         FatalIOErrorInFunction(dict)
             << "nThreads " << s.nThreads << " in " << dict.name()
             << " must be >= 0 (0: OMP_NUM_THREADS or all cores)" << exit(FatalIOError);
     }
+    Info<< "Threads: " << dpm::threadsOrigin(s.nThreads, threadsGiven).c_str() << endl;
     const std::string spin = dpm::idleThreadWarning(s.nThreads);
     if (!spin.empty()) WarningInFunction << spin << endl;
     checkTimeStep(s);

@@ -20,6 +20,20 @@ int effectiveThreads(int nThreads)
 #endif
 }
 
+int defaultThreads()
+{
+    const char* env = std::getenv("OMP_NUM_THREADS");
+    return env && *env ? 0 : 1;
+}
+
+std::string threadsOrigin(int nThreads, bool fromCase)
+{
+    const std::string n = std::to_string(effectiveThreads(nThreads));
+    if (fromCase) return n + " (nThreads " + std::to_string(nThreads) + " in the case)";
+    if (nThreads == 0) return n + " (OMP_NUM_THREADS=" + std::getenv("OMP_NUM_THREADS") + ")";
+    return n + " (the default without OMP_NUM_THREADS; nThreads or OMP_NUM_THREADS asks for more)";
+}
+
 std::string idleThreadWarning(int nThreads)
 {
     const int threads = effectiveThreads(nThreads);

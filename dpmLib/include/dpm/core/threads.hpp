@@ -7,6 +7,16 @@ namespace dpm {
 //- The threads the re-prediction will use: nThreads (> 0), or OpenMP's default (OMP_NUM_THREADS or all cores).
 int effectiveThreads(int nThreads);
 
+//- nThreads when a case does not set it: 0 (OpenMP's default) where OMP_NUM_THREADS is set, else 1.
+//  On the 2-core machine both models ran slower on two threads than on one (the bubbling bed's
+//  developed window: hardSphere 106 against 98 wall s per simulated second, softSphere 13.0 against
+//  6.5 s for 0.02 s; docs/user/running.md), so more threads are asked for, never assumed.
+int defaultThreads();
+
+//- What a run's log says of its threads: the count and where it came from ("nThreads 2 in the case",
+//  "OMP_NUM_THREADS=2", "1, the default").
+std::string threadsOrigin(int nThreads, bool fromCase);
+
 //- With more than one thread and OpenMP's idle threads spinning (OMP_WAIT_POLICY not passive), a warning
 //  naming the setting: an idle spinning thread burns its core between the parallel parts of each step,
 //  which on a shared machine slows everything else (measured on the bubbling bed, 2 threads beside two

@@ -4,7 +4,8 @@ temperature (ThetaMean, the grid cell as the reference volume as the thesis's) o
 profiles and their shapes, and each statement of the chapter's text (thesis/chapter5.csv) checked.
 
 Usage: compare.py [--window W] [--out PREFIX] CASE... ; a CASE is a run folder named bubbling,
-permanentJet or bubbleString, or NAME=FOLDER. Measures (the 20 x 40 grid of Table 5.1):
+permanentJet, bubbleString (Table 5.1: 9 x 25 cm), density1.18 or density24.75 (Table 5.3's pair of
+section 3.3: 10 x 40 cm), or NAME=FOLDER. Measures (each on its 20 x 40 grid):
   thetaBedMean        mean of ThetaMean over the bed's cells: the rows from the bottom whose median
                       time-averaged solids fraction exceeds 0.1 (bedTop: their top, m)
   thetaMax            its largest value there; thetaMaxToBedMean their ratio
@@ -20,6 +21,14 @@ permanentJet or bubbleString, or NAME=FOLDER. Measures (the 20 x 40 grid of Tabl
   thetaWakeToEmulsion, thetaRoofToEmulsion   per snapshot with a bubble, the mean Theta in the two
                       cells below (wake) and above (roof) each bubble over the emulsion's
                       (studies/common/bubbleWake.py), averaged over the snapshots
+  thetaWallToCore     over the bed's rows, the mean ThetaMean of the two columns next to each wall over
+                      that of the central ten columns (section 3.3's "along the wall")
+  massCentre, theta   the bed's mass centre (m) and granular temperature ((m/s)^2) from
+                      flowStructure.dat after the averages' start; dpRelativeStd the bed pressure
+                      drop's standard deviation over its mean (bedPressureDrop.dat)
+The regime cells regime<p>bar-u<u> (Table 5.2, Fig. 5.13; 10 x 80 cm, 20 x 80 cells): dpOverWeight and
+dpStdOverWeight, the bed pressure drop's mean and standard deviation over the buoyant weight per area
+(summary.json), massCentre, and bubblesPerSnapshot (the detector above), after the averages' start.
 Uncertainties: the standard error of W-s window means (W default 1 s), from the running means ThetaMean
 at the write times. Writes PREFIX.md, PREFIX-statements.csv and PREFIX.png (default jets)."""
 import argparse, csv, os, re, sys
@@ -29,11 +38,13 @@ import numpy as np
 here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(here, '..', 'common'))
 from bubbleWake import case_bubble_statistics, case_wake_ratios  # noqa: E402
-from studyStats import write_csv, judge, read_cell_field, standard_error, time_dirs  # noqa: E402
+from studyStats import load_tableA1, write_csv, judge, read_cell_field, standard_error, time_dirs, windows  # noqa: E402
 
-CELLS = ['bubbling', 'permanentJet', 'bubbleString']
-NX, NY, HEIGHT = 20, 40, 0.25
-DY = HEIGHT/NY
+NX, NY = 20, 40                                    # every cell's grid
+GEOMETRY = {'bubbling': (0.09, 0.25), 'permanentJet': (0.09, 0.25), 'bubbleString': (0.09, 0.25),
+            'density1.18': (0.10, 0.40), 'density24.75': (0.10, 0.40)}   # width, height (m)
+CELLS = list(GEOMETRY)
+REGIME = re.compile(r'regime([0-9.]+)bar-u([0-9.]+)$')
 
 
 def grid(values):
@@ -64,32 +75,85 @@ def bed_rows(solids, threshold=0.1):
     return int(dilute[0]) if dilute.size else solids.shape[0]
 
 
-def row_at(theta, y):
-    """Row mean at height y, linear between the rows' centres."""
+def row_at(theta, y, dy):
+    """Row mean at height y, linear between the rows' centres (rows dy high)."""
     means = theta.mean(axis=1)
-    return float(np.interp(y, (np.arange(NY) + 0.5)*DY, means))
+    return float(np.interp(y, (np.arange(NY) + 0.5)*dy, means))
 
 
-def ours(folder, window):
+def wall_to_core(theta, top):
+    """The bed rows' mean Theta in the two columns next to each wall over that of the central ten."""
+    bed = theta[:top]
+    return float(np.concatenate([bed[:, :2], bed[:, -2:]], axis=1).mean()/bed[:, NX//2 - 5:NX//2 + 5].mean())
+
+
+def series_measures(folder, t0, window):
+    """massCentre, theta (flowStructure.dat) and dpRelativeStd (bedPressureDrop.dat) after t0, with the
+    standard errors of window-long windows."""
+    tableA1 = load_tableA1()
+    pp = os.path.join(folder, 'postProcessing')
+    f, dp = (tableA1.series(os.path.join(pp, n)) for n in ('flowStructure.dat', 'bedPressureDrop.dat'))
+
+    def over(a, b):
+        sf = (f['time'] >= a - 1e-9) & (f['time'] <= b + 1e-9)
+        sp = (dp['time'] >= a - 1e-9) & (dp['time'] <= b + 1e-9)
+        p = dp['pressureDrop'][sp]
+        return {'massCentre': float(f['massCentre'][sf].mean()), 'theta': float(f['theta'][sf].mean()),
+                'dpRelativeStd': float(p.std()/p.mean())}
+    t1 = min(f['time'][-1], dp['time'][-1])
+    whole = over(t0, t1)
+    wins = [over(a, b) for a, b in windows(t0, t1, window)]
+    return whole, {k: standard_error([w[k] for w in wins]) for k in whole}
+
+
+def regime_measures(folder, window):
+    """A regime cell's dp/W mean and standard deviation, mass centre and bubbles, with window errors."""
+    import json
+    t0 = averages_start(folder)
+    tableA1 = load_tableA1()
+    pp = os.path.join(folder, 'postProcessing')
+    f, dp = (tableA1.series(os.path.join(pp, n)) for n in ('flowStructure.dat', 'bedPressureDrop.dat'))
+    weight = json.load(open(os.path.join(pp, 'summary.json')))['buoyantWeightPerArea']
+    t1 = min(f['time'][-1], dp['time'][-1])
+    if t1 <= t0 + window:
+        return None
+
+    def over(a, b):
+        p = dp['pressureDrop'][(dp['time'] >= a - 1e-9) & (dp['time'] <= b + 1e-9)]/weight
+        h = f['massCentre'][(f['time'] >= a - 1e-9) & (f['time'] <= b + 1e-9)]
+        return {'dpOverWeight': float(p.mean()), 'dpStdOverWeight': float(p.std()), 'massCentre': float(h.mean())}
+    r = over(t0, t1)
+    wins = [over(a, b) for a, b in windows(t0, t1, window)]
+    err = {k: standard_error([w[k] for w in wins]) for k in r}
+    b = case_bubble_statistics(folder, t0, NX, 80, 0.10, 0.80)
+    r.update(b)
+    err['bubblesPerSnapshot'] = float('nan')
+    r['window'] = f'{t0:g}-{t1:g}'
+    return r, err, len(wins)
+
+
+def ours(folder, window, name):
     t0 = averages_start(folder)
     dirs = [(t, d) for t, d in time_dirs(folder) if os.path.isfile(os.path.join(d, 'ThetaMean'))]
     if not dirs or dirs[-1][0] <= t0:
         return None
     t1, last = dirs[-1]
+    width, height = GEOMETRY[name]
+    dy = height/NY
     theta = grid(read_cell_field(os.path.join(last, 'ThetaMean')))
     solids = grid(read_cell_field(os.path.join(last, 'solidsFractionMean')))
     top = bed_rows(solids)
     bed = np.zeros(theta.shape, bool)
     bed[:top] = True
     r = {'window': f'{t0:g}-{t1:g}', 'thetaBedMean': float(theta[bed].mean()), 'thetaMax': float(theta[bed].max()),
-         'bedTop': top*DY}
+         'bedTop': top*dy, 'thetaWallToCore': wall_to_core(theta, top), 'dy': dy}
     r['thetaMaxToBedMean'] = r['thetaMax']/r['thetaBedMean']
-    r['rows'] = [(float((j + 0.5)*DY), shape(theta[j])) for j in range(0, top)]
+    r['rows'] = [(float((j + 0.5)*dy), shape(theta[j])) for j in range(0, top)]
     r['lateralShape'] = ' '.join(f'{y*100:.1f}:{s}' for y, s in r['rows'])
     r['profiles'] = theta
-    r['thetaRatio625To375'] = row_at(theta, 0.0625)/row_at(theta, 0.0375)
-    snaps = [row_at(grid(read_cell_field(os.path.join(d, 'Theta'))), 0.0625)
-             / max(row_at(grid(read_cell_field(os.path.join(d, 'Theta'))), 0.0375), 1e-12)
+    r['thetaRatio625To375'] = row_at(theta, 0.0625, dy)/row_at(theta, 0.0375, dy)
+    snaps = [row_at(grid(read_cell_field(os.path.join(d, 'Theta'))), 0.0625, dy)
+             / max(row_at(grid(read_cell_field(os.path.join(d, 'Theta'))), 0.0375, dy), 1e-12)
              for t, d in time_dirs(folder) if t > t0 and os.path.isfile(os.path.join(d, 'Theta'))]
     r['snapshotRatios'] = snaps
     # window means from the running means: M(b)(b - t0) - M(a)(a - t0) over b - a
@@ -102,16 +166,20 @@ def ours(folder, window):
         m = grid(read_cell_field(os.path.join(d, 'ThetaMean')))
         w = (m*(t - t0) - (prev*(prev_t - t0) if prev is not None else 0))/(t - prev_t)
         wins.append({'thetaBedMean': float(w[bed].mean()), 'thetaMaxToBedMean': float(w[bed].max()/w[bed].mean()),
-                     'thetaRatio625To375': row_at(w, 0.0625)/row_at(w, 0.0375)})
+                     'thetaRatio625To375': row_at(w, 0.0625, dy)/row_at(w, 0.0375, dy),
+                     'thetaWallToCore': wall_to_core(w, top)})
         prev_t, prev = t, m
-    for k in ('thetaBedMean', 'thetaMaxToBedMean', 'thetaRatio625To375'):
+    for k in ('thetaBedMean', 'thetaMaxToBedMean', 'thetaRatio625To375', 'thetaWallToCore'):
         err[k] = standard_error([w[k] for w in wins])
     err['thetaMax'] = float('nan')
     wr = case_wake_ratios(folder, t0, NX, NY, window)
     for k in ('thetaWakeToEmulsion', 'thetaRoofToEmulsion'):
         r[k], err[k] = wr[k]
     r['wakeSnapshots'] = f'{wr["snapshots"]} of {wr["of"]}'
-    r.update(case_bubble_statistics(folder, t0, NX, NY, 0.09, HEIGHT))
+    r.update(case_bubble_statistics(folder, t0, NX, NY, width, height))
+    series, series_err = series_measures(folder, t0, window)
+    r.update(series)
+    err.update(series_err)
     return r, err, len(wins)
 
 
@@ -125,6 +193,11 @@ def check(st, cells):
         extra = f' ({cells[names[0]][0]["wakeSnapshots"]} snapshots with a bubble)' if m.startswith('thetaWake') \
             or m.startswith('thetaRoof') else ''
         return judge(kind, st['value'], v, u), f'{v:.3g} +- {u:.2g}{extra} against {kind} {st["value"]}'
+    if kind == 'allRange':
+        got = [(n, cells[n][0][m], cells[n][1][m]) for n in names]
+        verdicts = [judge('range', st['value'], v, u) for _, v, u in got]
+        verdict = 'holds' if all(v == 'holds' for v in verdicts) else 'differs'
+        return verdict, ', '.join(f'{n} {v:.3g}' + (f' +- {u:.2g}' if np.isfinite(u) else '') for n, v, u in got)
     if kind == 'order':
         lo, hi = st['value'].split('<')
         (a, ua), (b, ub) = ((cells[n][0][m], cells[n][1][m]) for n in (lo, hi))
@@ -160,33 +233,23 @@ def main():
     cells = {}
     for arg in a.cases:
         name, folder = arg.split('=', 1) if '=' in arg else (os.path.basename(os.path.normpath(arg)), arg)
-        if name not in CELLS:
-            sys.exit(f'compare.py: {name}: a cell is one of {" ".join(CELLS)}')
-        got = ours(folder, a.window)
+        if name not in CELLS and not REGIME.match(name):
+            sys.exit(f'compare.py: {name}: a cell is one of {" ".join(CELLS)} or regime<p>bar-u<u>')
+        got = regime_measures(folder, a.window) if REGIME.match(name) else ours(folder, a.window, name)
         if got is None:
             print(f'{name}: no time-averaged fields after the averages\' start in {folder} (not run far enough)')
             continue
         cells[name] = got
     if not cells:
         sys.exit('compare.py: no cell has results yet (./Allrun <cell> first)')
-    md = ['# Bubble- and jet-induced granular temperature (thesis chapter 5, section 3.1)', '',
-          f'Ours: the time-averaged fields at the end of each run; +- the standard error of {a.window:g}-s windows.', '',
-          '| cell | window (s) | bedTop (cm) | thetaBedMean ((m/s)^2) | thetaMax ((m/s)^2) | thetaMaxToBedMean | thetaRatio625To375 '
-          '| thetaWakeToEmulsion | thetaRoofToEmulsion |',
-          '|---|---|---|---|---|---|---|---|---|']
-    for name, (r, e, n) in cells.items():
-        md.append(f'| {name} | {r["window"]} ({n} windows) | {r["bedTop"]*100:.3g} | {r["thetaBedMean"]:.3g} +- {e["thetaBedMean"]:.2g} | '
-                  f'{r["thetaMax"]:.3g} | {r["thetaMaxToBedMean"]:.3g} +- {e["thetaMaxToBedMean"]:.2g} | '
-                  f'{r["thetaRatio625To375"]:.3g} +- {e["thetaRatio625To375"]:.2g} | '
-                  f'{r["thetaWakeToEmulsion"]:.3g} +- {e["thetaWakeToEmulsion"]:.2g} | '
-                  f'{r["thetaRoofToEmulsion"]:.3g} +- {e["thetaRoofToEmulsion"]:.2g} |')
-    md += ['', '| cell | snapshots | bubbles per snapshot | diameter (cm) | rise velocity (m/s) | u_b/sqrt(g D_b) (rises) |',
-           '|---|---|---|---|---|---|']
-    md += [f'| {name} | {r["snapshots"]} | {r["bubblesPerSnapshot"]:.3g} | {r["bubbleDiameter"]*100:.3g} | '
-           f'{r["bubbleRiseVelocity"]:.3g} | {r["bubbleRiseCoefficient"]:.3g} ({r["bubbleRises"]}) |'
-           for name, (r, e, n) in cells.items()]
-    md += ['', 'Lateral shapes, bottom to the bed top (height in cm: shape):', '']
-    md += [f'- {name}: {r["lateralShape"]}' for name, (r, e, n) in cells.items()]
+    grids = {k: v for k, v in cells.items() if not REGIME.match(k)}
+    regimes = {k: v for k, v in cells.items() if REGIME.match(k)}
+    md = ['# Bubble- and jet-induced granular temperature, gas density and regimes (thesis chapter 5)', '',
+          f'Ours: the time-averaged fields at the end of each run; +- the standard error of {a.window:g}-s windows.']
+    if grids:
+        md += grid_tables(grids)
+    if regimes:
+        md += regime_table(regimes)
     md += ['', '## The thesis\'s statements', '', '| source | cell | measure | statement | ours | verdict |',
            '|---|---|---|---|---|---|']
     verdicts = []
@@ -196,9 +259,74 @@ def main():
         md.append(f'| {st["source"]} | {st["cell"]} | {st["measure"]} | {st["kind"]} {st["value"]} | {shown} | {v} |')
     open(a.out + '.md', 'w').write('\n'.join(md) + '\n')
     write_csv(a.out + '-statements.csv', verdicts)
-    figure(a.out + '.png', cells)
+    if grids:
+        figure(a.out + '.png', grids)
+    if regimes:
+        regime_figure(a.out + '-regimes.png', regimes)
     print('\n'.join(md))
-    print(f'wrote {a.out}.md, {a.out}-statements.csv, {a.out}.png')
+    print(f'wrote {a.out}.md, {a.out}-statements.csv' + (f', {a.out}.png' if grids else '')
+          + (f', {a.out}-regimes.png' if regimes else ''))
+
+
+def grid_tables(cells):
+    """The granular-temperature cells' measures, bubbles and lateral shapes, as markdown lines."""
+    md = ['', '| cell | window (s) | bedTop (cm) | thetaBedMean ((m/s)^2) | thetaMax ((m/s)^2) | thetaMaxToBedMean '
+          '| thetaRatio625To375 | thetaWakeToEmulsion | thetaRoofToEmulsion | thetaWallToCore | massCentre (cm) '
+          '| theta ((m/s)^2) | dpRelativeStd |', '|---|---|---|---|---|---|---|---|---|---|---|---|---|']
+    for name, (r, e, n) in cells.items():
+        pm = lambda k, f=1.0: f'{r[k]*f:.3g} +- {e[k]*f:.2g}'  # noqa: E731
+        md.append(f'| {name} | {r["window"]} ({n} windows) | {r["bedTop"]*100:.3g} | {pm("thetaBedMean")} | '
+                  f'{r["thetaMax"]:.3g} | {pm("thetaMaxToBedMean")} | {pm("thetaRatio625To375")} | '
+                  f'{pm("thetaWakeToEmulsion")} | {pm("thetaRoofToEmulsion")} | {pm("thetaWallToCore")} | '
+                  f'{pm("massCentre", 100)} | {pm("theta")} | {pm("dpRelativeStd")} |')
+    md += ['', '| cell | snapshots | bubbles per snapshot | diameter (cm) | rise velocity (m/s) | u_b/sqrt(g D_b) (rises) |',
+           '|---|---|---|---|---|---|']
+    md += [f'| {name} | {r["snapshots"]} | {r["bubblesPerSnapshot"]:.3g} | {r["bubbleDiameter"]*100:.3g} | '
+           f'{r["bubbleRiseVelocity"]:.3g} | {r["bubbleRiseCoefficient"]:.3g} ({r["bubbleRises"]}) |'
+           for name, (r, e, n) in cells.items()]
+    md += ['', 'Lateral shapes, bottom to the bed top (height in cm: shape):', '']
+    return md + [f'- {name}: {r["lateralShape"]}' for name, (r, e, n) in cells.items()]
+
+
+def regime_key(name):
+    p, u = REGIME.match(name).groups()
+    return float(p), float(u)
+
+
+def regime_table(cells):
+    """Fig. 5.13's points: per pressure and velocity, dp/W, its fluctuation, the mass centre, bubbles."""
+    md = ['', '## Regimes (Table 5.2, Fig. 5.13)', '',
+          '| p (bar) | u (m/s) | window (s) | dp/W | std(dp)/W | massCentre (cm) | bubbles per snapshot | diameter (cm) |',
+          '|---|---|---|---|---|---|---|---|']
+    for name in sorted(cells, key=regime_key):
+        r, e, n = cells[name]
+        p, u = regime_key(name)
+        md.append(f'| {p:g} | {u:g} | {r["window"]} ({n} windows) | {r["dpOverWeight"]:.3g} +- {e["dpOverWeight"]:.2g} | '
+                  f'{r["dpStdOverWeight"]:.3g} +- {e["dpStdOverWeight"]:.2g} | {r["massCentre"]*100:.3g} +- '
+                  f'{e["massCentre"]*100:.2g} | {r["bubblesPerSnapshot"]:.3g} | {r["bubbleDiameter"]*100:.3g} |')
+    return md
+
+
+def regime_figure(path, cells):
+    """Fig. 5.13's form: the bed pressure drop over the weight against u, its standard deviation as bars,
+    one panel per pressure."""
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    pressures = sorted({regime_key(n)[0] for n in cells})
+    fig, axes = plt.subplots(1, len(pressures), figsize=(5*len(pressures), 4), squeeze=False)
+    for ax, p in zip(axes[0], pressures):
+        names = sorted((n for n in cells if regime_key(n)[0] == p), key=regime_key)
+        u = [regime_key(n)[1] for n in names]
+        ax.errorbar(u, [cells[n][0]['dpOverWeight'] for n in names], yerr=[cells[n][0]['dpStdOverWeight'] for n in names],
+                    fmt='o-', capsize=3, label='mean, +- std')
+        ax.axhline(1.0, color='k', lw=0.8, ls='--', label='buoyant weight')
+        ax.set_xlabel('superficial gas velocity (m/s)')
+        ax.set_ylabel('bed pressure drop / buoyant weight')
+        ax.set_title(f'{p:g} bar')
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
 
 
 def figure(path, cells):
@@ -207,11 +335,11 @@ def figure(path, cells):
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt
     fig, axes = plt.subplots(1, len(cells), figsize=(5*len(cells), 4), squeeze=False)
-    x = (np.arange(NX) + 0.5)*0.09/NX*100
     for ax, (name, (r, e, n)) in zip(axes[0], cells.items()):
         theta = r['profiles']
+        x = (np.arange(NX) + 0.5)*GEOMETRY[name][0]/NX*100
         for j in range(1, len(r['rows']), 4):
-            ax.plot(x, theta[j], label=f'{(j + 0.5)*DY*100:.1f} cm ({r["rows"][j][1]})')
+            ax.plot(x, theta[j], label=f'{(j + 0.5)*r["dy"]*100:.1f} cm ({r["rows"][j][1]})')
         ax.set_xlabel('x (cm)')
         ax.set_ylabel('ThetaMean ((m/s)^2)')
         ax.set_title(f'{name}, {r["window"]} s')

@@ -12,14 +12,25 @@ const wordList& restartPoint::gasFields()
 }
 
 
-const wordList& restartPoint::newRunFields()
+wordList restartPoint::startFields(const Time& runTime)
 {
-    static const wordList names({"U", "p"});
-    return names;
+    wordList held;
+    const instantList times = runTime.times();
+    for (const instant& t : times)
+    {
+        if (t.name() == runTime.constant()) continue;
+        const fileName first = runTime.path()/t.name();
+        for (const word& f : gasFields())
+        {
+            if (isFile(first/f) || isFile(first/f + ".gz")) held.append(f);
+        }
+        break;
+    }
+    return held;
 }
 
 
-wordList restartPoint::missing(const fileName& dir)
+wordList restartPoint::missing(const fileName& dir, const wordList& newRunFields)
 {
     const fileName state = dir/"uniform"/"dpmState.h5";
     // a directory a run wrote has uniform/time (OpenFOAM), the state or its .tmp
@@ -27,7 +38,7 @@ wordList restartPoint::missing(const fileName& dir)
     wordList lacks;
     // the start of a new run needs U and p; a run killed before it wrote uniform/time can
     // leave a directory that holds neither, or only some fields, and is no start either
-    for (const word& f : (written ? gasFields() : newRunFields()))
+    for (const word& f : (written ? gasFields() : newRunFields))
     {
         if (!isFile(dir/f) && !isFile(dir/f + ".gz")) lacks.append(f);
     }
@@ -41,7 +52,8 @@ autoPtr<Time> restartPoint::createTime(const argList& args)
 {
     Info<< "Create time\n" << endl;
     autoPtr<Time> runTime(new Time(Time::controlDictName, args));
-    const wordList lacks = missing(runTime->timePath());
+    const wordList start = startFields(runTime());
+    const wordList lacks = missing(runTime->timePath(), start);
     if (lacks.empty()) return runTime;
 
     const word startFrom = runTime->controlDict().getOrDefault<word>("startFrom", "latestTime");
@@ -59,7 +71,7 @@ autoPtr<Time> restartPoint::createTime(const argList& args)
     for (label i = times.size() - 1; i >= 0; --i)
     {
         if (times[i].name() == runTime->constant()) continue;
-        const wordList l = missing(runTime->path()/times[i].name());
+        const wordList l = missing(runTime->path()/times[i].name(), start);
         if (l.empty())
         {
             chosen = times[i];

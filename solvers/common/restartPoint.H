@@ -15,13 +15,15 @@ namespace restartPoint
 //- The gas fields every write time holds and a restart reads.
 const wordList& gasFields();
 
-//- The gas fields the start of a new run reads (the others are computed).
-const wordList& newRunFields();
+//- The gas fields the case's earliest time directory (0/) holds: what a new run starts from
+//  (U and p for hardSphereFoam, none for dpmRun).
+wordList startFields(const Time& runTime);
 
 //- What the time directory `dir` lacks to be a restart point (gas fields,
 //  uniform/dpmState.h5). Empty when it is complete, or when it is the start of a new
-//  run (no uniform/time and no state file, as 0/, but every field of newRunFields()).
-wordList missing(const fileName& dir);
+//  run: no uniform/time and no state file, as 0/, and every field of newRunFields (a kill
+//  after the directory was made, before OpenFOAM wrote uniform/time, leaves fewer).
+wordList missing(const fileName& dir, const wordList& newRunFields);
 
 //- The run's Time, as createTime.H, but a time directory that a stopped or killed run
 //  left incomplete is never started from: with startFrom latestTime the latest complete

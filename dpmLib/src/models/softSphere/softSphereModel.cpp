@@ -16,8 +16,11 @@ namespace dpm {
 
 namespace {
 
-//- Loops shorter than this run on one thread: a parallel region costs more than it saves
-//  (and far more on a machine whose cores are busy).
+//- Pair loops shorter than this run on one thread: a parallel region costs more than it saves
+//  (and far more on a machine whose cores are busy). Only the pair forces are threaded: the
+//  per-particle updates (half-step velocities, kick, drift) stream a few arrays with a multiply-add
+//  per entry, less work than waking a sleeping thread (nine regions a sub-step made two threads
+//  twice as slow as one on the bubbling bed, docs/benchmarks.md).
 constexpr long parallelMinimum = 4096;
 
 } // namespace
@@ -219,7 +222,6 @@ void SoftSphereModel<D>::computeForces(double acting)
     {
         vAt_[d].resize(p_.size());
         const long n = static_cast<long>(p_.size());
-        #pragma omp parallel for schedule(static) if(n >= parallelMinimum)
         for (long i = 0; i < n; ++i) vAt_[d][i] = p_.v[d][i] + F_[d][i]*p_.invMass[i]*0.5*acting;
     }
     for (std::size_t k = 0; k < T_.size() && p_.rotating; ++k)
@@ -273,7 +275,6 @@ void SoftSphereModel<D>::kick(double h)
     const long n = static_cast<long>(p_.size());
     for (int d = 0; d < D; ++d)
     {
-        #pragma omp parallel for schedule(static) if(n >= parallelMinimum)
         for (long i = 0; i < n; ++i) p_.v[d][i] += F_[d][i]*p_.invMass[i]*h;
     }
     for (int k = 0; k < static_cast<int>(T_.size()) && p_.rotating; ++k)
@@ -288,7 +289,6 @@ void SoftSphereModel<D>::drift(double h)
     const long n = static_cast<long>(p_.size());
     for (int d = 0; d < D; ++d)
     {
-        #pragma omp parallel for schedule(static) if(n >= parallelMinimum)
         for (long i = 0; i < n; ++i)
         {
             double& x = p_.r[d][i];

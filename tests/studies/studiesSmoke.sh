@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Each study's pipeline end to end on a few hundred steps: one cell of flowStructureMap (10 bar, the 80 cm
-# bed), of dragLaws (KochHill, 6 u_mf), of jets (the permanent jet), glassBeads and the riser from the fill to 0.02-0.03 s, then
+# bed), of dragLaws (KochHill, 6 u_mf), of jets (the permanent jet, a regime cell), glassBeads and the riser from the fill to 0.02-0.03 s, then
 # each compare step's table naming the cell, with its measures finite (jets: its statements judged). The
 # cells run in a temporary folder (RUNS, OUT), not the study's runs/.
 set -uo pipefail
@@ -24,15 +24,19 @@ PY
 }
 run flowStructureMap 10bar-chi
 run dragLaws KochHill-6umf-chi
-# jets: written every 0.01 s so that the time averages have windows
+# jets: written every 0.01 s so that the time averages have windows; with a regime cell (Table 5.2), whose
+# row of the regime table must hold a finite dp/W
 if RUNS="$work/jets" OUT="$work/jets-table" END=0.03 FROM=0 WINDOW=0.01 WRITE_INTERVAL=0.01 \
-        "$repo/studies/jets/Allrun" permanentJet > "$work/jets.log" 2>&1; then
-    /usr/bin/python3 - "$work/jets-table-statements.csv" <<'PY' || failed=1
-import csv, sys
+        "$repo/studies/jets/Allrun" permanentJet regime21bar-u0.25 > "$work/jets.log" 2>&1; then
+    /usr/bin/python3 - "$work/jets-table-statements.csv" "$work/jets-table.md" <<'PY' || failed=1
+import csv, math, re, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 judged = [r for r in rows if r["cell"] == "permanentJet" and r["verdict"] in ("holds", "differs")]
 print(f"permanentJet: {len(judged)} of {len(rows)} statements judged", "" if len(judged) == 2 else "FAIL")
-sys.exit(0 if len(judged) == 2 else 1)
+m = re.search(r"^\| 21 \| 0.25 \| [^|]* \| ([^ ]+) ", open(sys.argv[2]).read(), re.M)
+regime = m is not None and math.isfinite(float(m.group(1)))
+print(f"regime21bar-u0.25: dp/W {m.group(1) if m else 'missing'}", "" if regime else "FAIL")
+sys.exit(0 if len(judged) == 2 and regime else 1)
 PY
 else
     echo "FAIL: studies/jets/Allrun permanentJet"; tail -20 "$work/jets.log"; failed=1

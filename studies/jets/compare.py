@@ -262,10 +262,10 @@ def main():
     if grids:
         figure(a.out + '.png', grids)
     if regimes:
-        regime_figure(a.out + '-regimes.png', regimes)
+        regime_figure(a.out + '-map.png', regimes)
     print('\n'.join(md))
     print(f'wrote {a.out}.md, {a.out}-statements.csv' + (f', {a.out}.png' if grids else '')
-          + (f', {a.out}-regimes.png' if regimes else ''))
+          + (f', {a.out}-map.png' if regimes else ''))
 
 
 def grid_tables(cells):

@@ -585,6 +585,10 @@ set_tests_properties(plotBedAnalysis PROPERTIES LABELS unit)
 add_test(NAME paraview.bubblingBed COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paraview/paraviewCheck.sh)
 set_tests_properties(paraview.bubblingBed PROPERTIES LABELS paraview SKIP_RETURN_CODE 77 TIMEOUT 600
                      ENVIRONMENT OMP_NUM_THREADS=1)
+# A step-to-step noisy bed pressure drop (a dense incompressible gas) warned of and measured
+# (pressureDropStepNoise), and not with densityModel idealGas (tests/cases/pressureNoise.sh).
+add_test(NAME hardSphereFoam.pressureNoise COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases/pressureNoise.sh)
+set_tests_properties(hardSphereFoam.pressureNoise PROPERTIES LABELS case ENVIRONMENT OMP_NUM_THREADS=1)
 # The inlet as OpenFOAM's interstitialInletVelocity in 0/U, and as the project's
 # superficialInletVelocity with a u_mf ramp (Function1 of time), gives the run of the inlet in
 # dpmProperties byte for byte; both at once are refused (tests/cases/interstitialInlet.sh).

@@ -27,8 +27,9 @@ section 3.3: 10 x 40 cm), or NAME=FOLDER. Measures (each on its 20 x 40 grid):
                       flowStructure.dat after the averages' start; dpRelativeStd the bed pressure
                       drop's standard deviation over its mean (bedPressureDrop.dat)
 The regime cells regime<p>bar-u<u> (Table 5.2, Fig. 5.13; 10 x 80 cm, 20 x 80 cells): dpOverWeight and
-dpStdOverWeight, the bed pressure drop's mean and standard deviation over the buoyant weight per area
-(summary.json), massCentre, and bubblesPerSnapshot (the detector above), after the averages' start.
+dpStdOverWeight, the bed pressure drop less the gas column's weight (rho_g g H, 0.2 W at 21 bar), mean and
+standard deviation over the buoyant weight per area (summary.json), massCentre, and bubblesPerSnapshot
+(the detector above), after the averages' start.
 Uncertainties: the standard error of W-s window means (W default 1 s), from the running means ThetaMean
 at the write times. Writes PREFIX.md, PREFIX-statements.csv and PREFIX.png (default jets)."""
 import argparse, csv, os, re, sys
@@ -113,21 +114,23 @@ def regime_measures(folder, window):
     tableA1 = load_tableA1()
     pp = os.path.join(folder, 'postProcessing')
     f, dp = (tableA1.series(os.path.join(pp, n)) for n in ('flowStructure.dat', 'bedPressureDrop.dat'))
-    weight = json.load(open(os.path.join(pp, 'summary.json')))['buoyantWeightPerArea']
+    summary = json.load(open(os.path.join(pp, 'summary.json')))
+    weight = summary['buoyantWeightPerArea']
+    # the gas's own weight over the 80 cm column is in dp: 9 Pa at 1 bar, 189 Pa (0.2 W) at 21 bar
+    head = summary['gasDensity']*9.81*0.80
     t1 = min(f['time'][-1], dp['time'][-1])
     if t1 <= t0 + window:
         return None
 
     def over(a, b):
-        p = dp['pressureDrop'][(dp['time'] >= a - 1e-9) & (dp['time'] <= b + 1e-9)]/weight
+        p = (dp['pressureDrop'][(dp['time'] >= a - 1e-9) & (dp['time'] <= b + 1e-9)] - head)/weight
         h = f['massCentre'][(f['time'] >= a - 1e-9) & (f['time'] <= b + 1e-9)]
-        return {'dpOverWeight': float(p.mean()), 'dpStdOverWeight': float(p.std()), 'massCentre': float(h.mean())}
+        return {'dpOverWeight': float(p.mean()), 'dpStdOverWeight': float(p.std()), 'massCentre': float(h.mean()),
+                'bubblesPerSnapshot': case_bubble_statistics(folder, a, NX, 80, 0.10, 0.80, t1=b)['bubblesPerSnapshot']}
     r = over(t0, t1)
     wins = [over(a, b) for a, b in windows(t0, t1, window)]
     err = {k: standard_error([w[k] for w in wins]) for k in r}
-    b = case_bubble_statistics(folder, t0, NX, 80, 0.10, 0.80)
-    r.update(b)
-    err['bubblesPerSnapshot'] = float('nan')
+    r.update({k: v for k, v in case_bubble_statistics(folder, t0, NX, 80, 0.10, 0.80).items() if k != 'bubblesPerSnapshot'})
     r['window'] = f'{t0:g}-{t1:g}'
     return r, err, len(wins)
 

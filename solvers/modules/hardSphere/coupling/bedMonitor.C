@@ -69,6 +69,7 @@ template<int D>
 void bedMonitor<D>::sample(const volScalarField& p)
 {
     const label in = phase_.coupling().inletPatch(), out = phase_.coupling().outletPatch;
+    const double previous = dp_;
     dp_ = 0;
     if (in >= 0 && out >= 0)
     {
@@ -80,6 +81,11 @@ void bedMonitor<D>::sample(const volScalarField& p)
         dp_ = patchMean(in) - patchMean(out);
     }
     if (!reached(phase_.now(), phase_.coupling().statisticsStartTime + phase_.deltaT(), phase_.deltaT())) return;
+    if (nDp_ > 0)
+    {
+        dpStepSum2_ += (dp_ - previous)*(dp_ - previous);
+        ++nSteps_;
+    }
     dpSum_ += dp_;
     dpSum2_ += dp_*dp_;
     ++nDp_;
@@ -109,6 +115,8 @@ void bedMonitor<D>::save(dpm::StateSink& w) const
     w.put("coupling.pressureDropSquareSum", dpSum2_);
     w.putInts("coupling.pressureDropSamples", {nDp_});
     w.put("coupling.pressureDrop", dp_);
+    w.put("coupling.pressureDropStepSquareSum", dpStepSum2_);
+    w.putInts("coupling.pressureDropSteps", {nSteps_});
     w.put("coupling.bedHeight", bedHeight_);
     w.put("coupling.bedVoidFraction", bedVoidFraction_);
     w.put("coupling.uMfAtBedVoidFraction", uMfBed_);
@@ -126,11 +134,22 @@ void bedMonitor<D>::restore(const dpm::StateSource& r)
     if (n.size() != 1) throw dpm::Error("state file " + r.path() + ": coupling.pressureDropSamples is not a single value");
     nDp_ = n[0];
     dp_ = r.scalar("coupling.pressureDrop");
+    // states saved before 2026-12-22 hold no step differences: the noise measure starts afresh
+    dpStepSum2_ = r.has("coupling.pressureDropStepSquareSum") ? r.scalar("coupling.pressureDropStepSquareSum") : 0.0;
+    nSteps_ = r.has("coupling.pressureDropSteps") ? r.ints("coupling.pressureDropSteps").at(0) : 0;
     bedHeight_ = r.scalar("coupling.bedHeight");
     bedVoidFraction_ = r.scalar("coupling.bedVoidFraction");
     uMfBed_ = r.scalar("coupling.uMfAtBedVoidFraction");
     uMfLayered_ = r.scalar("coupling.uMfLayeredErgun");
     bedCellVoidFraction_ = r.get("coupling.bedCellVoidFraction");
+}
+
+
+template<int D>
+double bedMonitor<D>::stepNoise() const
+{
+    const double sd = deviation();
+    return nSteps_ > 0 && sd > 0 ? std::sqrt(dpStepSum2_/nSteps_/2)/sd : 0.0;
 }
 
 
@@ -148,6 +167,21 @@ void bedMonitor<D>::addTo(dpm::Summary& s) const
     const double W = phase_.buoyantWeightPerArea();
     s.add("buoyantWeightPerArea", W);
     s.add("pressureDropToWeightRatio", W > 0 ? mean()/W : 0.0);
+    s.add("pressureDropStepNoise", stepNoise());
+    // an uncorrelated fluctuation is no bed's: with a dense gas the incompressible pressure answers
+    // each step's void-fraction change at once (the 21-bar bed: std 328 Pa, step to step
+    // uncorrelated; with densityModel idealGas 179 Pa, lag-one autocorrelation 0.74)
+    if (!noiseWarned_ && nDp_ >= 200 && stepNoise() > 0.6 && deviation() > 0.05*W)
+    {
+        noiseWarned_ = true;
+        WarningInFunction
+            << "the bed pressure drop's fluctuation (std " << deviation() << " Pa, " << deviation()/W
+            << " of the buoyant weight) is noise from step to step (pressureDropStepNoise " << stepNoise()
+            << "; 1: uncorrelated, a bubbling bed's signal about 0.2), so its std is not the bed's. With"
+            << " densityModel constant the incompressible gas answers each step's void-fraction change at once,"
+            << " and a dense gas makes that large: densityModel idealGas (face form) carries it through the gas"
+            << endl;
+    }
 }
 
 

@@ -48,14 +48,18 @@ public:
 private:
     double mean() const { return dpSum_/std::max(nDp_, 1L); }
     double deviation() const { return std::sqrt(std::max(dpSum2_/std::max(nDp_, 1L) - mean()*mean(), 0.0)); }
+    //- sqrt(<(dp_k - dp_k-1)^2>/2)/std: 1 when the pressure drop is uncorrelated from step to step
+    //  (noise), sqrt(1 - r) for a lag-one autocorrelation r (a bubbling bed's signal: 0.15-0.25).
+    double stepNoise() const;
     //- Layered Ergun pressure drop of the measured bed at the inflow now.
     double ergunPressureDrop() const;
 
     particlePhase<D>& phase_;
     voidFractionExchange<D>& voidFraction_;
     const inletVelocity& inlet_;
-    double dpSum_ = 0, dpSum2_ = 0, dp_ = 0;
-    long nDp_ = 0;
+    double dpSum_ = 0, dpSum2_ = 0, dp_ = 0, dpStepSum2_ = 0;
+    long nDp_ = 0, nSteps_ = 0;
+    mutable bool noiseWarned_ = false;
     double bedVoidFraction_ = -1, uMfBed_ = 0, bedHeight_ = 0, uMfLayered_ = 0;
     std::vector<double> bedCellVoidFraction_;
     const double restartTime_;

@@ -45,7 +45,7 @@ NX, NY = 20, 40                                    # every cell's grid
 GEOMETRY = {'bubbling': (0.09, 0.25), 'permanentJet': (0.09, 0.25), 'bubbleString': (0.09, 0.25),
             'density1.18': (0.10, 0.40), 'density24.75': (0.10, 0.40)}   # width, height (m)
 CELLS = list(GEOMETRY)
-REGIME = re.compile(r'regime([0-9.]+)bar-u([0-9.]+)$')
+REGIME = re.compile(r'regime([0-9.]+)bar-u([0-9.]+)(-[A-Za-z]+)?$')
 
 
 def grid(values):
@@ -292,40 +292,45 @@ def grid_tables(cells):
 
 
 def regime_key(name):
-    p, u = REGIME.match(name).groups()
-    return float(p), float(u)
+    """(p bar, u m/s, label): a regime cell's name, regime<p>bar-u<u>, with an optional -<label> (a
+    variant of the same cell, e.g. -idealGas, drawn as its own series)."""
+    p, u, label = REGIME.match(name).groups()
+    return float(p), float(u), label or ''
 
 
 def regime_table(cells):
     """Fig. 5.13's points: per pressure and velocity, dp/W, its fluctuation, the mass centre, bubbles."""
     md = ['', '## Regimes (Table 5.2, Fig. 5.13)', '',
-          '| p (bar) | u (m/s) | window (s) | dp/W | std(dp)/W | massCentre (cm) | bubbles per snapshot | diameter (cm) |',
-          '|---|---|---|---|---|---|---|---|']
+          '| p (bar) | u (m/s) | variant | window (s) | dp/W | std(dp)/W | massCentre (cm) | bubbles per snapshot '
+          '| diameter (cm) |', '|---|---|---|---|---|---|---|---|---|']
     for name in sorted(cells, key=regime_key):
         r, e, n = cells[name]
-        p, u = regime_key(name)
-        md.append(f'| {p:g} | {u:g} | {r["window"]} ({n} windows) | {r["dpOverWeight"]:.3g} +- {e["dpOverWeight"]:.2g} | '
-                  f'{r["dpStdOverWeight"]:.3g} +- {e["dpStdOverWeight"]:.2g} | {r["massCentre"]*100:.3g} +- '
-                  f'{e["massCentre"]*100:.2g} | {r["bubblesPerSnapshot"]:.3g} | {r["bubbleDiameter"]*100:.3g} |')
+        p, u, label = regime_key(name)
+        md.append(f'| {p:g} | {u:g} | {label or "-"} | {r["window"]} ({n} windows) | {r["dpOverWeight"]:.3g} +- '
+                  f'{e["dpOverWeight"]:.2g} | {r["dpStdOverWeight"]:.3g} +- {e["dpStdOverWeight"]:.2g} | '
+                  f'{r["massCentre"]*100:.3g} +- {e["massCentre"]*100:.2g} | {r["bubblesPerSnapshot"]:.3g} +- '
+                  f'{e["bubblesPerSnapshot"]:.2g} | {r["bubbleDiameter"]*100:.3g} |')
     return md
 
 
 def regime_figure(path, cells):
     """Fig. 5.13's form: the bed pressure drop over the weight against u, its standard deviation as bars,
-    one panel per pressure."""
+    one panel per pressure, one series per variant."""
     import matplotlib
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt
     pressures = sorted({regime_key(n)[0] for n in cells})
     fig, axes = plt.subplots(1, len(pressures), figsize=(5*len(pressures), 4), squeeze=False)
     for ax, p in zip(axes[0], pressures):
-        names = sorted((n for n in cells if regime_key(n)[0] == p), key=regime_key)
-        u = [regime_key(n)[1] for n in names]
-        ax.errorbar(u, [cells[n][0]['dpOverWeight'] for n in names], yerr=[cells[n][0]['dpStdOverWeight'] for n in names],
-                    fmt='o-', capsize=3, label='mean, +- std')
+        for label in sorted({regime_key(n)[2] for n in cells if regime_key(n)[0] == p}):
+            names = sorted((n for n in cells if regime_key(n)[0] == p and regime_key(n)[2] == label), key=regime_key)
+            u = [regime_key(n)[1] for n in names]
+            ax.errorbar(u, [cells[n][0]['dpOverWeight'] for n in names],
+                        yerr=[cells[n][0]['dpStdOverWeight'] for n in names], fmt='o-', capsize=3,
+                        label=f'{label.lstrip("-") or "as run"}: mean, +- std')
         ax.axhline(1.0, color='k', lw=0.8, ls='--', label='buoyant weight')
         ax.set_xlabel('superficial gas velocity (m/s)')
-        ax.set_ylabel('bed pressure drop / buoyant weight')
+        ax.set_ylabel('(bed pressure drop - gas column) / buoyant weight')
         ax.set_title(f'{p:g} bar')
         ax.legend(fontsize=8)
     fig.tight_layout()

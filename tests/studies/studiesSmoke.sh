@@ -33,7 +33,7 @@ import csv, math, re, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 judged = [r for r in rows if r["cell"] == "permanentJet" and r["verdict"] in ("holds", "differs")]
 print(f"permanentJet: {len(judged)} of {len(rows)} statements judged", "" if len(judged) == 2 else "FAIL")
-m = re.search(r"^\| 21 \| 0.25 \| [^|]* \| ([^ ]+) ", open(sys.argv[2]).read(), re.M)
+m = re.search(r"^\| 21 \| 0.25 \| - \| [^|]* \| ([^ ]+) ", open(sys.argv[2]).read(), re.M)
 regime = m is not None and math.isfinite(float(m.group(1)))
 print(f"regime21bar-u0.25: dp/W {m.group(1) if m else 'missing'}", "" if regime else "FAIL")
 sys.exit(0 if len(judged) == 2 and regime else 1)

@@ -313,19 +313,25 @@ def regime_table(cells):
     return md
 
 
-def regime_figure(path, cells):
-    """Fig. 5.13's form: the bed pressure drop over the weight against u, its standard deviation as bars,
-    one panel per pressure, one series per variant."""
+def panels(n):
+    """A figure of n panels side by side (matplotlib without a display) and its row of axes."""
     import matplotlib
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt
-    pressures = sorted({regime_key(n)[0] for n in cells})
-    fig, axes = plt.subplots(1, len(pressures), figsize=(5*len(pressures), 4), squeeze=False)
-    for ax, p in zip(axes[0], pressures):
-        for label in sorted({regime_key(n)[2] for n in cells if regime_key(n)[0] == p}):
-            names = sorted((n for n in cells if regime_key(n)[0] == p and regime_key(n)[2] == label), key=regime_key)
-            u = [regime_key(n)[1] for n in names]
-            ax.errorbar(u, [cells[n][0]['dpOverWeight'] for n in names],
+    fig, axes = plt.subplots(1, n, figsize=(5*n, 4), squeeze=False)
+    return fig, axes[0]
+
+
+def regime_figure(path, cells):
+    """Fig. 5.13's form: the bed pressure drop over the weight against u, its standard deviation as bars,
+    one panel per pressure, one series per variant."""
+    keys = {n: regime_key(n) for n in cells}
+    pressures = sorted({p for p, _, _ in keys.values()})
+    fig, axes = panels(len(pressures))
+    for ax, p in zip(axes, pressures):
+        for label in sorted({k[2] for k in keys.values() if k[0] == p}):
+            names = sorted((n for n, k in keys.items() if k[0] == p and k[2] == label), key=keys.get)
+            ax.errorbar([keys[n][1] for n in names], [cells[n][0]['dpOverWeight'] for n in names],
                         yerr=[cells[n][0]['dpStdOverWeight'] for n in names], fmt='o-', capsize=3,
                         label=f'{label.lstrip("-") or "as run"}: mean, +- std')
         ax.axhline(1.0, color='k', lw=0.8, ls='--', label='buoyant weight')
@@ -339,11 +345,8 @@ def regime_figure(path, cells):
 
 def figure(path, cells):
     """Figures 5.8 and 5.10's form: the time-averaged lateral profiles at several heights, per cell."""
-    import matplotlib
-    matplotlib.use('Agg')
-    import matplotlib.pyplot as plt
-    fig, axes = plt.subplots(1, len(cells), figsize=(5*len(cells), 4), squeeze=False)
-    for ax, (name, (r, e, n)) in zip(axes[0], cells.items()):
+    fig, axes = panels(len(cells))
+    for ax, (name, (r, e, n)) in zip(axes, cells.items()):
         theta = r['profiles']
         x = (np.arange(NX) + 0.5)*GEOMETRY[name][0]/NX*100
         for j in range(1, len(r['rows']), 4):

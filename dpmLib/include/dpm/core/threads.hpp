@@ -13,8 +13,8 @@ int effectiveThreads(int nThreads);
 //  6.5 s for 0.02 s; docs/user/running.md), so more threads are asked for, never assumed.
 int defaultThreads();
 
-//- What a run's log says of its threads: the count and where it came from ("nThreads 2 in the case",
-//  "OMP_NUM_THREADS=2", "1, the default").
+//- What a run's log says of its threads: the count and where it came from, e.g. "2 (nThreads 2 in the
+//  case)", "2 (OMP_NUM_THREADS=2)", "1 (the default without OMP_NUM_THREADS; ...)".
 std::string threadsOrigin(int nThreads, bool fromCase);
 
 //- With more than one thread and OpenMP's idle threads spinning (OMP_WAIT_POLICY not passive), a warning

@@ -201,8 +201,15 @@ sr, ss = (json.load(open(f"{c}/postProcessing/summary.json")) for c in (b, a))
 own = (sr["collisionsSinceFill"] == ss["collisions"] and sr["collisions"] == ss["collisions"] - first["collisions"]
        and 0 < sr["collisions"] and sr["gasSolveAndOtherWallTime"] >= 0
        and sr["eventRepredictionWallTime"] + sr["collisionWallTime"] <= sr["wallTime"])
+# the coupling's split by kernel (summary keys pressureGradient.., particleForcesWallTime) adds up to
+# couplingWallTime: the same five sums, printed with 17 digits (1e-12 for the last digits' round-off)
+kernels = ["pressureGradient", "voidFraction", "gridWeights", "dragCoefficients", "particleForces"]
+split = sum(sr[k + "WallTime"] for k in kernels)
+own = own and abs(split - sr["couplingWallTime"]) <= 1e-12*sr["couplingWallTime"] and sr["couplingWallTime"] > 0 \
+    and all(sr[k + "WallTime"] > 0 for k in kernels if k != "pressureGradient")
 print(f"restart's summary: collisions {sr['collisions']} = {ss['collisions']} (straight run) - {first['collisions']}"
-      f" (restored), since the fill {sr['collisionsSinceFill']}; gasSolveAndOtherWallTime {sr['gasSolveAndOtherWallTime']:.3g} s"
+      f" (restored), since the fill {sr['collisionsSinceFill']}; gasSolveAndOtherWallTime {sr['gasSolveAndOtherWallTime']:.3g} s;"
+      f" coupling {sr['couplingWallTime']:.3g} s = kernels {split:.3g} s"
       + ("" if own else ": FAIL"))
 sys.exit(0 if ok and own else 1)
 PY

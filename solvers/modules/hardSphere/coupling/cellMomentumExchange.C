@@ -13,7 +13,6 @@ void cellMomentumExchange<D>::setCoefficients(gasFields& f)
     const auto& p = this->phase_.sim().particles();
     const std::size_t n = p.size();
     const double V = this->phase_.cellVolume();
-    this->weights_.build(this->phase_.grid(), p.r);
     this->Kp_.assign(n, 0.0);
     this->interpolateAtParticles(f);
     scalarField& k = f.dragK.primitiveFieldRef();

@@ -38,11 +38,13 @@ void dpmCouplingOf<D>::writeSummary(const std::string& stopped) const
     // where the wall time goes: coupling kernels, the particle step's parts, the rest (gas)
     const double predict = st.predictSeconds - s0.predictSeconds, list = st.listSeconds - s0.listSeconds;
     const double events = st.eventSeconds - s0.eventSeconds, particleStep = predict + list + events;
-    s.add("couplingWallTime", phase_.couplingSeconds());
+    const couplingTimes& coupling = phase_.couplingSeconds();
+    s.add("couplingWallTime", coupling.total());
+    for (std::size_t k = 0; k < couplingKernelKeys.size(); ++k) s.add(couplingKernelKeys[k], coupling.seconds(k));
     s.add("eventRepredictionWallTime", predict);
     s.add("neighbourListWallTime", list);
     s.add("collisionWallTime", events);
-    s.add("gasSolveAndOtherWallTime", wall - phase_.couplingSeconds() - particleStep);
+    s.add("gasSolveAndOtherWallTime", wall - coupling.total() - particleStep);
     s.add("gasDensity", gas_.density);
     s.add("gasViscosity", gas_.viscosity);
     s.add("particleDiameter", phase_.system().particleDiameter);

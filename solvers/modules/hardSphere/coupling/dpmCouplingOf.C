@@ -123,7 +123,7 @@ void dpmCouplingOf<D>::evolve(const gasFields& f)
     tmp<volVectorField> gradP;
     if (momentum_->needsCellPressureGradient() || rowDue_) gradP = fvc::grad(f.p);
     if (rowDue_) forces_.setCellPressureForce(voidFraction_.eps(), gradP());
-    phase_.addCouplingTime(t0);
+    phase_.addCouplingTime(couplingKernel::pressureGradient, t0);
     momentum_->particleForces(f, gradP.valid() ? &gradP() : nullptr);
     stepParticles();
     checkParticleSpeed();

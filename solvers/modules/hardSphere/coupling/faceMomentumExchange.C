@@ -20,12 +20,18 @@ faceMomentumExchange<D>::faceMomentumExchange
 
 
 template<int D>
+void faceMomentumExchange<D>::buildWeights()
+{
+    momentumExchange<D>::buildWeights();
+    faceWeights_.build(this->phase_.grid(), this->phase_.sim().particles().r);
+}
+
+
+template<int D>
 void faceMomentumExchange<D>::setCoefficients(gasFields& f)
 {
     const auto& p = this->phase_.sim().particles();
     const std::size_t n = p.size();
-    this->weights_.build(this->phase_.grid(), p.r);
-    faceWeights_.build(this->phase_.grid(), p.r);
     this->Kp_.assign(n, 0.0);
     this->interpolateAtParticles(f);
     faces_.values(f.alphaPhi, true, true, faceJ_);      // the previous step's superficial velocities

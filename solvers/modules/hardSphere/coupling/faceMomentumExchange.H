@@ -21,6 +21,7 @@ private:
     //  Kf = sum w Kp alphaf/eps_p / V and KUpf = sum w Kp Up.n / V; the gas velocity at a
     //  particle is the interpolated superficial face velocity (alphaPhi of the last step)
     //  over its void fraction.
+    void buildWeights() override;
     void setCoefficients(gasFields& f) override;
     //- Gas velocity and pressure gradient at the particles from face values, and the
     //  gas's loss from dragKf, dragKUpf on the final face velocities.

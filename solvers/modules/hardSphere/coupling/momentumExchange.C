@@ -54,11 +54,21 @@ void momentumExchange<D>::openSeries()
 
 
 template<int D>
+void momentumExchange<D>::buildWeights()
+{
+    weights_.build(phase_.grid(), phase_.sim().particles().r);
+}
+
+
+template<int D>
 void momentumExchange<D>::coefficients(gasFields& f)
 {
+    const auto tw = std::chrono::steady_clock::now();
+    buildWeights();
+    phase_.addCouplingTime(couplingKernel::gridWeights, tw);
     const auto t0 = std::chrono::steady_clock::now();
     setCoefficients(f);
-    phase_.addCouplingTime(t0);
+    phase_.addCouplingTime(couplingKernel::dragCoefficients, t0);
     f.alphaPhi = f.alphaf*f.phi;
 }
 
@@ -85,7 +95,7 @@ void momentumExchange<D>::particleForces(const gasFields& f, const volVectorFiel
     maxExchangeError_ = std::max(maxExchangeError_, mag2 > 0 ? std::sqrt(diff2/mag2) : 0.0);
     const double Ksum = std::accumulate(Kp_.begin(), Kp_.end(), 0.0);
     for (int d = 0; d < D; ++d) meanSlip_[d] = Ksum > 0 ? particleGain_[d]/Ksum : 0.0;   // drag-weighted u - v
-    phase_.addCouplingTime(t0);
+    phase_.addCouplingTime(couplingKernel::particleForces, t0);
 }
 
 

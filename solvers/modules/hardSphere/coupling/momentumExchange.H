@@ -55,6 +55,9 @@ public:
 protected:
     momentumExchange(particlePhase<D>& phase, const voidFractionExchange<D>& voidFraction, double restartTime);
 
+    //- The particles' interpolation weights for this step (cell weights; the face form adds
+    //  its face weights), timed apart as the gridWeights kernel.
+    virtual void buildWeights();
     virtual void setCoefficients(gasFields& f) = 0;
     virtual void setParticleForces(const gasFields& f, const volVectorField* gradP) = 0;
 

@@ -8,6 +8,7 @@
 #include "IOdictionary.H"
 #include "gasProperties.H"
 #include "couplingSettings.H"
+#include "couplingKernels.H"
 
 #include "dpm/closures/fluidization.hpp"
 #include "dpm/coupling/fluidGrid.hpp"
@@ -51,10 +52,10 @@ public:
     double buoyantWeightPerArea() const { return buoyantWeightPerArea_; }
     double deltaT() const { return settings_.deltaT; }
     double now() const { return mesh_.time().value(); }
-    //- Wall time spent in the coupling kernels (void fraction, drag, gas forces).
-    double couplingSeconds() const { return couplingSeconds_; }
-    void addCouplingTime(std::chrono::steady_clock::time_point since)
-    { couplingSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count(); }
+    //- Wall time spent in the coupling kernels (void fraction, weights, drag, gas forces), per kernel.
+    const couplingTimes& couplingSeconds() const { return couplingSeconds_; }
+    void addCouplingTime(couplingKernel k, std::chrono::steady_clock::time_point since)
+    { couplingSeconds_.add(k, since); }
 
 private:
     const fvMesh& mesh_;
@@ -67,7 +68,7 @@ private:
     dpm::ParticleAcceleration<D>* pressureForce_ = nullptr;
     dpm::GasParticleSystem system_;
     double uMf_ = 0, uTerminal_ = 0, cellVolume_ = 1, bottomArea_ = 1, buoyantWeightPerArea_ = 0;
-    double couplingSeconds_ = 0;
+    couplingTimes couplingSeconds_;
 };
 
 } // End namespace Foam

@@ -45,7 +45,7 @@ void voidFractionExchange<D>::write(volScalarField& alpha)
         for (const label c : phase_.mesh().boundary()[f.patch].faceCells()) a[c] = f.fixedEps;
     }
     alpha.correctBoundaryConditions();
-    phase_.addCouplingTime(t0);
+    phase_.addCouplingTime(couplingKernel::voidFraction, t0);
 }
 
 

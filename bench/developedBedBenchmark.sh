@@ -7,9 +7,9 @@
 # Each run is a copy of tutorials/bubblingBed continuing its shipped developed bed (developed/2,
 # t = 2 s) to 2 + window with hardSphereFoam, OMP_NUM_THREADS = 1 or 2, nothing written before
 # the end. Prints name: value lines from each run's postProcessing/summary.json: wall seconds per
-# simulated second and the split (collisions, event re-prediction, coupling kernels, gas solve and
-# the rest, as wall s per simulated s), collisions per simulated second; min and median over the
-# repeats; the 2-thread speed-up; whether the 1- and 2-thread runs ended bit for bit the same
+# simulated second and the split (collisions, event re-prediction, coupling kernels and each of them,
+# gas solve and the rest, as wall s per simulated s; at DT = 1e-4 s, 10 of them are 1 ms a step),
+# collisions per simulated second; min and median over the repeats; the 2-thread speed-up; whether the 1- and 2-thread runs ended bit for bit the same
 # (the particle state file). BASELINE_ROOT=<another checkout with its platforms/ built> runs its
 # hardSphereFoam the same way (baseline_*). Run on a quiet machine: these are wall times.
 set -euo pipefail
@@ -58,6 +58,9 @@ work, window, labels = sys.argv[1], float(sys.argv[2]), sys.argv[3:]
 keys = {"wallSecondsPerSimulatedSecond": "wallSecondsPerSimulatedSecond",
         "collisions": "collisionWallTime", "eventReprediction": "eventRepredictionWallTime",
         "coupling": "couplingWallTime", "gasSolveAndOther": "gasSolveAndOtherWallTime"}
+# the coupling's kernels (summary.json's split of couplingWallTime)
+keys.update({k: k + "WallTime" for k in
+             ("pressureGradient", "voidFraction", "gridWeights", "dragCoefficients", "particleForces")})
 def state(run):
     f = glob.glob(os.path.join(run, "*", "uniform", "dpmState.h5"))
     f = max(f, key=lambda p: float(p.split(os.sep)[-3]))

@@ -129,9 +129,11 @@ typename SoftSphereModel<D>::PairResult SoftSphereModel<D>::pairForce(PairContac
     for (int d = 0; d < D; ++d) x[d] = box_.minImage(d, p_.r[d][i] - p_.r[d][j]);
     const double Ri = p_.radius[i], Rj = p_.radius[j], r2 = x.squaredNorm();
     // most listed pairs are apart (the list holds pairs within a skin): no square root for them
-    if (r2 >= (Ri + Rj)*(Ri + Rj)) { c.touching = false; c.xi = {}; return out; }
+    // (a pair that is not touching holds no spring: it is cleared when the contact ends, and a
+    // pair long apart is not written to at all)
+    if (r2 >= (Ri + Rj)*(Ri + Rj)) { if (c.touching) { c.touching = false; c.xi = {}; } return out; }
     const double dist = std::sqrt(r2), delta = Ri + Rj - dist;
-    if (delta <= 0) { c.touching = false; c.xi = {}; return out; }
+    if (delta <= 0) { if (c.touching) { c.touching = false; c.xi = {}; } return out; }
     if (!c.touching) { c.touching = true; c.xi = {}; out.began = true; }
     out.touching = true;
     out.overlap = delta/(2*std::min(Ri, Rj));
@@ -185,7 +187,11 @@ void SoftSphereModel<D>::wallForce(std::size_t i, int w, double acting)
     const double R = p_.radius[i];
     const int dw = w/2;
     const double dist = box_.wallDistance(w, p_.r[dw][i]), delta = R - dist;
-    if (delta <= 0) { wallTouching_[w][i] = 0; wallXi_[w][i] = {}; return; }
+    if (delta <= 0)
+    {
+        if (wallTouching_[w][i]) { wallTouching_[w][i] = 0; wallXi_[w][i] = {}; }   // most are never written
+        return;
+    }
     if (!wallTouching_[w][i]) { wallTouching_[w][i] = 1; wallXi_[w][i] = {}; ++stats_.wallCollisions; }
     checkOverlap(delta, 2*R, p_.id[i], -1 - w);
     maxOverlap_ = std::max(maxOverlap_, delta/(2*R));
@@ -240,18 +246,28 @@ void SoftSphereModel<D>::computeForces(double acting)
     auto& pairs = list_.pairs();
     const long nPairs = static_cast<long>(pairs.size());
 #ifdef _OPENMP
-    const bool parallel = nPairs >= parallelMinimum && omp_get_max_threads() > 1;
-#else
-    const bool parallel = false;
-#endif
-    if (parallel)
+    if (nPairs >= parallelMinimum && omp_get_max_threads() > 1)
     {
-        results_.resize(pairs.size());
-        #pragma omp parallel for schedule(static)
-        for (long k = 0; k < nPairs; ++k) results_[k] = pairForce(pairs[k], acting);
-        for (long k = 0; k < nPairs; ++k) addPair(pairs[k], results_[k]);
+        // each thread keeps only its touching pairs (most listed pairs are apart); a static
+        // schedule gives thread t the t-th contiguous block of pairs, so summing the threads'
+        // buffers in thread order is the pair order of one thread: the same sums, bit for bit
+        touchingOf_.resize(omp_get_max_threads());
+        for (auto& mine : touchingOf_) mine.clear();
+        #pragma omp parallel
+        {
+            auto& mine = touchingOf_[omp_get_thread_num()];
+            #pragma omp for schedule(static)
+            for (long k = 0; k < nPairs; ++k)
+            {
+                const PairResult r = pairForce(pairs[k], acting);
+                if (r.touching) mine.push_back({k, r});
+            }
+        }
+        for (const auto& mine : touchingOf_)
+            for (const auto& t : mine) addPair(pairs[t.pair], t.result);
     }
     else        // one thread: each pair summed as it is computed (the same order, no buffer)
+#endif
     {
         for (long k = 0; k < nPairs; ++k) addPair(pairs[k], pairForce(pairs[k], acting));
     }

@@ -82,7 +82,9 @@ private:
     std::array<std::vector<double>, D> vAt_;
     std::array<std::vector<double>, rotationComponents<D>> wAt_;
     EngineStats stats_;
-    std::vector<PairResult> results_;
+    //- The threads' touching pairs of a sub-step (the pair's index in the list, its result).
+    struct TouchingPair { long pair; PairResult result; };
+    std::vector<std::vector<TouchingPair>> touchingOf_;
     bool forcesValid_ = false;
 };
 

@@ -68,12 +68,20 @@ std::array<int, D> internalFaceCounts(const FluidGrid<D>& g, int normal)
     return m;
 }
 
+namespace {
+
 template<int D>
-InterpolationStencil<D> faceStencil(const FluidGrid<D>& g, const typename FluidGrid<D>::Point& x, int normal)
+void checkFaceDirection(const FluidGrid<D>& g, int normal)
 {
     if (g.periodic[normal] || g.n[normal] < 2)
         throw Error("faceStencil: direction " + std::to_string(normal)
                     + " needs at least two cells and no periodicity");
+}
+
+//- faceStencil without its check of the direction (done once per build, not per particle).
+template<int D>
+inline InterpolationStencil<D> faceStencilOf(const FluidGrid<D>& g, const typename FluidGrid<D>::Point& x, int normal)
+{
     // internal faces normal to `normal` at lo + (k + 1) h; cell centres across
     std::array<AxisWeights, D> w{};
     for (int d = 0; d < D; ++d)
@@ -85,16 +93,29 @@ InterpolationStencil<D> faceStencil(const FluidGrid<D>& g, const typename FluidG
     return tensorStencil<D>(w, internalFaceCounts(g, normal));
 }
 
+} // namespace
+
+template<int D>
+InterpolationStencil<D> faceStencil(const FluidGrid<D>& g, const typename FluidGrid<D>::Point& x, int normal)
+{
+    checkFaceDirection(g, normal);
+    return faceStencilOf<D>(g, x, normal);
+}
+
 template<int D>
 void FaceWeights<D>::build(const FluidGrid<D>& g, const typename FluidGrid<D>::Coordinates& r)
 {
     const std::size_t n = r[0].size();
-    for (int d = 0; d < D; ++d) stencil_[d].resize(n);
+    for (int d = 0; d < D; ++d)
+    {
+        checkFaceDirection(g, d);
+        stencil_[d].resize(n);
+    }
     for (std::size_t p = 0; p < n; ++p)
     {
         std::array<double, D> x{};
         for (int d = 0; d < D; ++d) x[d] = r[d][p];
-        for (int d = 0; d < D; ++d) stencil_[d][p] = faceStencil(g, x, d);
+        for (int d = 0; d < D; ++d) stencil_[d][p] = faceStencilOf<D>(g, x, d);
     }
 }
 

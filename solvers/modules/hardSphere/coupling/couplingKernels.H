@@ -35,7 +35,7 @@ public:
     void add(couplingKernel k, clock::time_point since)
     { seconds_[index(k)] += std::chrono::duration<double>(clock::now() - since).count(); }
 
-    double seconds(couplingKernel k) const { return seconds_[index(k)]; }
+    //- The k-th kernel's, in couplingKernelKeys' order.
     double seconds(std::size_t k) const { return seconds_[k]; }
 
     double total() const

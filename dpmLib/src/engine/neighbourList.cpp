@@ -44,6 +44,8 @@ void NeighbourList<D>::init(const Box<D>& box, int n, int capacity, double maxRa
     next_.assign(n, -1);
     prev_.assign(n, -1);
     cellOf_.assign(n, -1);
+    mark_.assign(n, 0u);
+    stamp_ = 0;
     list_.assign(static_cast<std::size_t>(n)*capacity_, -1);
     count_.assign(n, 0);
     lower_.assign(n, 0);
@@ -115,7 +117,9 @@ void NeighbourList<D>::forEachNear(int i, Visit&& visit) const
         nb[d] = &axisNeighbours_[d][k];
         nNb[d] = axisCount_[d][k];
     }
-    auto visitCell = [&](int cell) { for (int j = head_[cell]; j >= 0; j = next_[j]) if (j != i) visit(j); };
+    const int* const head = head_.data();
+    const int* const next = next_.data();
+    auto visitCell = [&](int cell) { for (int j = head[cell]; j >= 0; j = next[j]) if (j != i) visit(j); };
     // the same cell order as an odometer over the directions, x fastest
     if constexpr (D == 2)
     {
@@ -131,21 +135,37 @@ void NeighbourList<D>::forEachNear(int i, Visit&& visit) const
     }
 }
 
+// Branch-free: each candidate is written, and kept by adding the test's outcome (most candidates of
+// the 3^D cells are out of reach, at random: a branch on the test mispredicts often). The centres are
+// read through local pointers, which the writes to out cannot alias. More than capacity found: out
+// holds capacity + 1 entries, which both callers report as an overflow.
 template<int D>
 void NeighbourList<D>::findNeighbours(int i, const std::vector<double>& radius, std::vector<int>& out) const
 {
-    out.clear();
+    out.resize(capacity_ + 1);
+    int* const found = out.data();
+    const double* c[D];
+    double ci[D];
+    for (int d = 0; d < D; ++d) { c[d] = c_[d].data(); ci[d] = c_[d][i]; }
+    const double* const R = radius.data();
+    const double Ri = R[i] + skin_;
+    const Box<D>& box = box_;
+    int m = 0;
+    bool overflowed = false;
     forEachNear(i, [&](int j)
     {
         double r2 = 0;
         for (int d = 0; d < D; ++d)
         {
-            const double dx = box_.minImage(d, c_[d][i] - c_[d][j]);
+            const double dx = box.minImage(d, ci[d] - c[d][j]);
             r2 += dx*dx;
         }
-        const double cut = radius[i] + radius[j] + skin_;
-        if (r2 < cut*cut) out.push_back(j);
+        const double cut = Ri + R[j];
+        found[m] = j;
+        m += r2 < cut*cut;
+        if (m > capacity_) { overflowed = true; m = capacity_; }
     });
+    out.resize(overflowed ? capacity_ + 1 : m);
 }
 
 template<int D>
@@ -223,20 +243,33 @@ void NeighbourList<D>::buildAll(const std::array<std::vector<double>, D>& c, con
     for (int i = 0; i < n; ++i) total_ += count_[i];
 }
 
+// Only the neighbours that change are edited: i is removed from the lists of those it leaves and added
+// to those of the new ones (most stay: i moved by skin/2 at most); i's own list is remade.
 template<int D>
 void NeighbourList<D>::relocate(int i, const std::array<double, D>& x, const std::vector<double>& radius)
 {
-    for (const int* k = begin(i); k != end(i); ++k) remove(*k, i);
-    total_ -= count_[i];
-    count_[i] = 0;
-    lower_[i] = 0;
     std::array<double, D> w{};
     for (int d = 0; d < D; ++d) { w[d] = x[d] + box_.wrapShift(d, x[d]); c_[d][i] = w[d]; }
     const int cell = cellIndex(w);
     if (cell != cellOf_[i]) { removeFromCell(i); insertInCell(i, cell); }
     static thread_local std::vector<int> found;
     findNeighbours(i, radius, found);
-    for (int j : found) { add(i, j); add(j, i); }
+    if (stamp_ >= 0xfffffff0u) { std::fill(mark_.begin(), mark_.end(), 0u); stamp_ = 0; }
+    const unsigned isNew = stamp_ += 2, isKept = isNew + 1;
+    for (int j : found) mark_[j] = isNew;
+    for (const int* k = begin(i); k != end(i); ++k)
+    {
+        if (mark_[*k] == isNew) mark_[*k] = isKept;
+        else remove(*k, i);
+    }
+    total_ -= count_[i];
+    count_[i] = 0;
+    lower_[i] = 0;
+    for (int j : found)
+    {
+        add(i, j);
+        if (mark_[j] == isNew) add(j, i);
+    }
 }
 
 template class NeighbourList<2>;

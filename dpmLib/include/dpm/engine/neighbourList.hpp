@@ -57,6 +57,8 @@ private:
     std::array<std::vector<std::array<int, 3>>, D> axisNeighbours_;
     std::array<std::vector<int>, D> axisCount_;
     std::vector<int> list_, count_, lower_;      // lower_: entries j < i, first in i's list
+    std::vector<unsigned> mark_;                 // relocate: stamp_ near and new, stamp_ + 1 near and listed before
+    unsigned stamp_ = 0;
 };
 
 //- Default list capacity: the most neighbours whose centres fit within the cutoff

@@ -23,6 +23,7 @@ void NeighbourList<D>::init(const Box<D>& box, int n, int capacity, double maxRa
     skin_ = skin;
     capacity_ = capacity;
     const double cutoff = 2.0*maxRadius + skin;
+    cutoff_ = cutoff;
     int nTotal = 1;
     for (int d = 0; d < D; ++d)
     {
@@ -104,34 +105,48 @@ void NeighbourList<D>::makeStencils()
     }
 }
 
+// The cells of i's stencil that lie within the cutoff of i's centre (a corner cell of the 3 x 3 x 3
+// is out of reach about half the time), in the order of an odometer over the directions, x fastest.
 template<int D>
 template<class Visit>
 void NeighbourList<D>::forEachNear(int i, Visit&& visit) const
 {
     const std::array<int, 3>* nb[D];
     int nNb[D];
+    double gap2[D][3];      // per direction and stencil entry: squared distance from the centre to its cells
     for (int d = 0, c = cellOf_[i]; d < D; ++d)
     {
         const int k = c % nCells_[d];
         c /= nCells_[d];
         nb[d] = &axisNeighbours_[d][k];
         nNb[d] = axisCount_[d][k];
+        const double f = std::clamp((c_[d][i] - box_.lo[d])*invCellSize_[d] - k, 0.0, 1.0);
+        const double below = f/invCellSize_[d], above = (1.0 - f)/invCellSize_[d];
+        const int n = nCells_[d];
+        for (int e = 0; e < nNb[d]; ++e)
+        {
+            // with fewer than 3 cells a direction a neighbour is both below and above: no pruning
+            const int kk = (*nb[d])[e];
+            gap2[d][e] = n < 3 || kk == k ? 0.0 : (kk == (k + n - 1) % n ? below*below : above*above);
+        }
     }
+    const double reach2 = cutoff_*cutoff_*(1.0 + 1e-6);     // a margin for the round-off of the gaps
     const int* const head = head_.data();
     const int* const next = next_.data();
     auto visitCell = [&](int cell) { for (int j = head[cell]; j >= 0; j = next[j]) if (j != i) visit(j); };
-    // the same cell order as an odometer over the directions, x fastest
     if constexpr (D == 2)
     {
         for (int b = 0; b < nNb[1]; ++b)
-            for (int a = 0; a < nNb[0]; ++a) visitCell((*nb[1])[b]*nCells_[0] + (*nb[0])[a]);
+            for (int a = 0; a < nNb[0]; ++a)
+                if (gap2[1][b] + gap2[0][a] < reach2) visitCell((*nb[1])[b]*nCells_[0] + (*nb[0])[a]);
     }
     else
     {
         for (int c = 0; c < nNb[2]; ++c)
             for (int b = 0; b < nNb[1]; ++b)
                 for (int a = 0; a < nNb[0]; ++a)
-                    visitCell(((*nb[2])[c]*nCells_[1] + (*nb[1])[b])*nCells_[0] + (*nb[0])[a]);
+                    if (gap2[2][c] + gap2[1][b] + gap2[0][a] < reach2)
+                        visitCell(((*nb[2])[c]*nCells_[1] + (*nb[1])[b])*nCells_[0] + (*nb[0])[a]);
     }
 }
 

@@ -44,7 +44,7 @@ private:
     [[noreturn]] void overflow(int i) const;
 
     Box<D> box_;
-    double skin_ = 0;
+    double skin_ = 0, cutoff_ = 0;             // cutoff_: 2 R_max + skin
     int capacity_ = 0;
     std::size_t total_ = 0;
     std::array<int, D> nCells_{};

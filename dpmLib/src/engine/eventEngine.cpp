@@ -162,11 +162,12 @@ Candidate HardSphereEngine<D, Rough>::bestEvent(int i, double horizon, bool& ove
 {
     Candidate best = ownEvent(i, horizon);
     const Hot& a = h_[i];
-    for (const int* k = nlist_.begin(i); k != nlist_.end(i); ++k)
+    int* const near = near_.data();
+    const int m = nearPairs(a, nlist_.begin(i), nlist_.end(i), horizon, near);
+    for (int q = 0; q < m; ++q)
     {
-        if (!mayMeet(a, h_[*k], horizon)) continue;
-        const double tc = pairTimeOf(a, h_[*k], horizon, overlapped);
-        if (tc < best.time) best = {tc, *k};
+        const double tc = pairTimeOf(a, h_[near[q]], horizon, overlapped);
+        if (tc < best.time) best = {tc, near[q]};
     }
     return best;
 }

@@ -105,7 +105,7 @@ private:
     std::vector<Hot> h_;
     std::vector<std::array<double, D>> rb_;        // list centres (the particle's own events only)
     std::array<std::vector<double>, D> centres_;   // scratch for global list builds
-    std::vector<int> near_;                          // predictAndImprove: one list's pairs that may meet
+    mutable std::vector<int> near_;                  // scratch: one list's pairs that may meet
     std::vector<std::vector<Candidate>> pairBest_;   // predictAll: each thread's best per particle
     std::vector<double> evTime_;
     std::vector<int> evPartner_;

@@ -72,7 +72,7 @@ FluxRules<D>::FluxRules(const Settings& s)
                    << " at a packing of 0.5: raise zone (" << r.zone << " diameters) or lower fluxInterval";
         }
         if (!os.str().empty()) throw Error(os.str());
-        rules_.push_back(Rule{r});
+        rules_.push_back(Rule{r, 0.0, 0, -1, {}});
     }
     for (auto& rule : rules_)
     {

@@ -41,45 +41,62 @@ void expectExact(const NeighbourList<D>& nl, const Box<D>& box, const std::array
     EXPECT_EQ(nl.totalEntries(), total);
 }
 
+//- n particles of two sizes (R 0.5 and 0.75 mm, skin 0.4 mm: cutoff 1.9 mm) at random in the box of
+//  ds, 3,000 relocations of random particles by up to two diameters (each one remakes its own entries
+//  and edits its neighbours' lists), checked every 500 and at the end; then a full rebuild gives the
+//  same sets. Walls keep the centres inside.
+template<int D>
+void relocateAndCheck(const DomainSettings& ds, int n, int capacity)
+{
+    const Box<D> box(ds);
+    const double skin = 0.4e-3;
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> u(0, 1);
+    std::array<std::vector<double>, D> c;
+    std::vector<double> R(n);
+    auto inside = [&](int d, double x, double r)
+    { return box.periodic[d] ? x + box.wrapShift(d, x) : std::min(std::max(x, ds.lo[d] + r), ds.hi[d] - r); };
+    for (int i = 0; i < n; ++i)
+    {
+        R[i] = i % 3 == 0 ? 0.75e-3 : 0.5e-3;
+        for (int d = 0; d < D; ++d) c[d].push_back(inside(d, ds.lo[d] + (ds.hi[d] - ds.lo[d])*u(rng), R[i]));
+    }
+    NeighbourList<D> nl;
+    nl.init(box, n, capacity, 0.75e-3, skin);
+    nl.buildAll(c, R);
+    expectExact<D>(nl, box, c, R, skin);
+    for (int k = 1; k <= 3000; ++k)
+    {
+        const int i = static_cast<int>(u(rng)*n) % n;
+        std::array<double, D> x{};
+        for (int d = 0; d < D; ++d) { x[d] = inside(d, c[d][i] + 2e-3*(2*u(rng) - 1), R[i]); c[d][i] = x[d]; }
+        nl.relocate(i, x, R);
+        if (k % 500 == 0) expectExact<D>(nl, box, c, R, skin);
+    }
+    nl.buildAll(c, R);
+    expectExact<D>(nl, box, c, R, skin);
+}
+
 } // namespace
 
-// 300 disks of two sizes in a 2-D box periodic in x, walls in y; 3,000 relocations of random particles
-// by up to two diameters (each one remakes its own entries and its neighbours' entries of it), checked
-// every 500 and at the end; then a full rebuild gives the same sets.
+// 300 disks in a 2-D box periodic in x (15 cells), walls in y (10 cells).
 TEST(NeighbourList, LocalUpdatesKeepExactSymmetricPartitionedLists)
 {
     DomainSettings ds;
     ds.dimension = 2;
     ds.hi = {0.03, 0.02, 0};
     ds.periodic = {true, false, false};
-    const Box<2> box(ds);
-    const int n = 300;
-    const double skin = 0.4e-3;
-    std::mt19937_64 rng(7);
-    std::uniform_real_distribution<double> u(0, 1);
-    std::array<std::vector<double>, 2> c;
-    std::vector<double> R(n);
-    for (int i = 0; i < n; ++i)
-    {
-        R[i] = i % 3 == 0 ? 0.75e-3 : 0.5e-3;
-        c[0].push_back(0.03*u(rng));
-        c[1].push_back(R[i] + (0.02 - 2*R[i])*u(rng));
-    }
-    NeighbourList<2> nl;
-    nl.init(box, n, 64, 0.75e-3, skin);
-    nl.buildAll(c, R);
-    expectExact<2>(nl, box, c, R, skin);
-    for (int k = 1; k <= 3000; ++k)
-    {
-        const int i = static_cast<int>(u(rng)*n) % n;
-        std::array<double, 2> x{c[0][i] + 2e-3*(2*u(rng) - 1), c[1][i] + 2e-3*(2*u(rng) - 1)};
-        x[0] += box.wrapShift(0, x[0]);
-        x[1] = std::min(std::max(x[1], R[i]), 0.02 - R[i]);
-        c[0][i] = x[0];
-        c[1][i] = x[1];
-        nl.relocate(i, x, R);
-        if (k % 500 == 0) expectExact<2>(nl, box, c, R, skin);
-    }
-    nl.buildAll(c, R);
-    expectExact<2>(nl, box, c, R, skin);
+    relocateAndCheck<2>(ds, 300, 64);
+}
+
+// 300 spheres in 3-D: periodic in x (6 cells) and in a narrow z (5 mm, 2 cells: a neighbour cell is
+// both below and above, so the relocations' search cannot leave it out by distance), walls in y (5
+// cells, the cells next to them only partly in reach).
+TEST(NeighbourList, LocalUpdatesKeepExactListsIn3DWithANarrowPeriodicDirection)
+{
+    DomainSettings ds;
+    ds.dimension = 3;
+    ds.hi = {0.012, 0.01, 0.005};
+    ds.periodic = {true, false, true};
+    relocateAndCheck<3>(ds, 300, 128);
 }

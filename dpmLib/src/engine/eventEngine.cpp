@@ -27,7 +27,7 @@ HardSphereEngine<D, Rough>::HardSphereEngine(ParticleStore<D>& p, const Settings
     nlist_.init(box_, n, capacity, maxRadius_, s.neighbourList.skin);
     near_.resize(capacity);
     h_.resize(n);
-    rb_.resize(n);
+    if constexpr (D == 3) rb_.resize(n);
     order_.resize(n);
     for (int i = 0; i < n; ++i) order_[i] = i;
     copyConstants();
@@ -50,7 +50,7 @@ void HardSphereEngine<D, Rough>::advance(int i, double T)
         double x = h_[i].r[d] + h_[i].v[d]*dt;
         const double shift = box_.wrapShift(d, x);
         h_[i].r[d] = x + shift;
-        rb_[i][d] += shift;
+        centre(i, d) += shift;
     }
     h_[i].t = T;
 }
@@ -140,7 +140,7 @@ Candidate HardSphereEngine<D, Rough>::ownEvent(int i, double horizon) const
         double dd = 0, dv = 0, vv = 0;
         for (int d = 0; d < D; ++d)
         {
-            const double x = h_[i].r[d] - rb_[i][d], v = h_[i].v[d];
+            const double x = h_[i].r[d] - centre(i, d), v = h_[i].v[d];
             dd += x*x; dv += x*v; vv += v*v;
         }
         // |d + v t|^2 is convex in t: from inside its sphere a particle leaves it within the
@@ -364,7 +364,7 @@ void HardSphereEngine<D, Rough>::processTop(double horizon)
         // i left its skin sphere: remake its list around where it is now
         ++stats_.forcedListBuilds;
         std::array<double, D> x{};
-        for (int d = 0; d < D; ++d) { x[d] = h_[i].at(d, T); rb_[i][d] = x[d]; }
+        for (int d = 0; d < D; ++d) { x[d] = h_[i].at(d, T); centre(i, d) = x[d]; }
         nlist_.relocate(i, x, radius_);
         predictAndImprove(i, horizon);
         return;

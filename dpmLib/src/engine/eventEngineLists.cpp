@@ -43,7 +43,7 @@ void HardSphereEngine<D, Rough>::checkListDisplacement(double T) const
         double dd = 0;
         for (int d = 0; d < D; ++d)
         {
-            const double x = h_[i].at(d, T) - rb_[i][d];
+            const double x = h_[i].at(d, T) - centre(i, d);
             dd += x*x;
         }
         if (dd > limit2)
@@ -64,7 +64,7 @@ void HardSphereEngine<D, Rough>::rebuildLists(double T)
     const auto t0 = std::chrono::steady_clock::now();
     if (!buildRequested_ && !s_.neighbourList.rebuildOnSkinExit) checkListDisplacement(T);
     for (std::size_t i = 0; i < h_.size(); ++i)
-        for (int d = 0; d < D; ++d) { rb_[i][d] = h_[i].at(d, T); centres_[d][i] = rb_[i][d]; }
+        for (int d = 0; d < D; ++d) { centre(i, d) = h_[i].at(d, T); centres_[d][i] = centre(i, d); }
     nlist_.buildAll(centres_, radius_);
     buildRequested_ = false;
     ++stats_.listBuilds;

@@ -5,6 +5,7 @@
 #include "dpm/engine/dynamics.hpp"
 
 #include <chrono>
+#include <type_traits>
 
 namespace dpm {
 namespace eventDetail {
@@ -82,12 +83,23 @@ private:
     //- Hot per-particle state, one cache line for disks and spheres: position at time t,
     //  velocity and radius, all a pair prediction reads of a neighbour. Loaded from the
     //  store before a step, written back after.
-    struct alignas(64) Hot
+    //- In 2-D the list centre fills the line's spare 16 bytes (a particle's own events read it); in
+    //  3-D it lives apart (rb_), which the empty base costs nothing for.
+    struct InlineCentre { double c[D]; };
+    struct NoCentre {};
+    struct alignas(64) Hot : std::conditional_t<D == 2, InlineCentre, NoCentre>
     {
         double r[D], v[D], t, R;
         double at(int d, double T) const { return r[d] + v[d]*(T - t); }
     };
     static_assert(sizeof(Hot) == 64, "a particle's hot state is one cache line");
+    //- Particle i's list centre, direction d
+    double& centre(int i, int d)
+    {
+        if constexpr (D == 2) return h_[i].c[d];
+        else return rb_[i][d];
+    }
+    double centre(int i, int d) const { return const_cast<HardSphereEngine*>(this)->centre(i, d); }
     void load();
     void store();
     //- Re-order the engine's storage along a Morton curve of the current positions
@@ -103,7 +115,7 @@ private:
     std::array<std::vector<double>, rotationComponents<D>> omega_;  // rough particles, engine order
     int stepsSinceOrder_ = 0;
     std::vector<Hot> h_;
-    std::vector<std::array<double, D>> rb_;        // list centres (the particle's own events only)
+    std::vector<std::array<double, D>> rb_;        // 3-D: list centres (the particle's own events only)
     std::array<std::vector<double>, D> centres_;   // scratch for global list builds
     mutable std::vector<int> near_;                  // scratch: one list's pairs that may meet
     std::vector<std::vector<Candidate>> pairBest_;   // predictAll: each thread's best per particle

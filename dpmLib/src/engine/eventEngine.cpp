@@ -34,9 +34,7 @@ HardSphereEngine<D, Rough>::HardSphereEngine(ParticleStore<D>& p, const Settings
     for (int d = 0; d < D; ++d) centres_[d].assign(n, 0.0);
     load();
     evTime_.assign(n, never);
-    evPartner_.assign(n, noEvent);
-    evPartnerCount_.assign(n, 0);
-    count_.assign(n, 0);
+    ev_.assign(n, EventOf{});
     // the TC model: no particle has collided yet
     if (s.tcContactDuration > 0) lastCollision_.assign(n, -never);
 }
@@ -175,9 +173,8 @@ Candidate HardSphereEngine<D, Rough>::bestEvent(int i, double horizon, bool& ove
 template<int D, bool Rough>
 void HardSphereEngine<D, Rough>::setEvent(int i, const Candidate& c)
 {
-    evTime_[i] = c.time;
-    evPartner_[i] = c.partner;
-    evPartnerCount_[i] = c.partner >= 0 ? count_[c.partner] : 0;
+    ev_[i].partner = c.partner;
+    ev_[i].partnerCount = c.partner >= 0 ? ev_[c.partner].count : 0;
 }
 
 // Every pair once (i's higher neighbours; the lists are symmetric), its time offered to both. Each
@@ -228,6 +225,7 @@ void HardSphereEngine<D, Rough>::predictAll(double horizon)
             Candidate c = ownEvent(i, horizon);
             for (int u = 0; u < threads; ++u) if (earlier(pairBest_[u][i], c)) c = pairBest_[u][i];
             setEvent(i, c);
+            evTime_[i] = c.time;
         }
     }
     if (overlapI >= 0)
@@ -259,7 +257,7 @@ void HardSphereEngine<D, Rough>::predictAndImprove(int i, double horizon)
         if (overlapped) overlapError(i, j, now_);
         if (tc == never) continue;
         if (tc < best.time) best = {tc, j};
-        if (tc < evTime_[j])
+        if (tc < queue_.time(j))
         {
             setEvent(j, {tc, i});
             queue_.update(j, tc);
@@ -337,11 +335,11 @@ void HardSphereEngine<D, Rough>::processTop(double horizon)
 {
     const int i = queue_.top();
     const double T = queue_.topTime();
-    const int partner = evPartner_[i];
+    const int partner = ev_[i].partner;
     now_ = std::max(now_, T);
     if (partner >= 0)
     {
-        if (count_[partner] != evPartnerCount_[i])
+        if (ev_[partner].count != ev_[i].partnerCount)
         {
             ++stats_.staleEvents;
             bool overlapped = false;
@@ -354,8 +352,8 @@ void HardSphereEngine<D, Rough>::processTop(double horizon)
         advance(i, T);
         advance(partner, T);
         collidePair(i, partner);
-        ++count_[i];
-        ++count_[partner];
+        ++ev_[i].count;
+        ++ev_[partner].count;
         predictAndImprove(i, horizon);
         predictAndImprove(partner, horizon);
     }
@@ -373,7 +371,7 @@ void HardSphereEngine<D, Rough>::processTop(double horizon)
     {
         advance(i, T);
         collideWall(i, wallOf(partner));
-        ++count_[i];
+        ++ev_[i].count;
         predictAndImprove(i, horizon);
     }
     if (++collisionsThisStep_ > s_.maxCollisionsPerParticleStep*static_cast<double>(p_.size()))

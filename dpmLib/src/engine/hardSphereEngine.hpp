@@ -119,9 +119,11 @@ private:
     std::array<std::vector<double>, D> centres_;   // scratch for global list builds
     mutable std::vector<int> near_;                  // scratch: one list's pairs that may meet
     std::vector<std::vector<Candidate>> pairBest_;   // predictAll: each thread's best per particle
-    std::vector<double> evTime_;
-    std::vector<int> evPartner_;
-    std::vector<unsigned> evPartnerCount_, count_;
+    std::vector<double> evTime_;                     // predictAll: the times the queue is made from
+    //- A particle's event (its time is the queue's) and its own collision count, one record: an
+    //  event's partner is checked by comparing the count it was predicted at with the partner's now.
+    struct EventOf { int partner = noEvent; unsigned partnerCount = 0, count = 0; };
+    std::vector<EventOf> ev_;
     std::vector<double> lastCollision_;     // TC model only (engine order)
     mutable std::vector<double> lastCollisionOut_;  // the same in store order
     double now_, nextRebuild_, maxRadius_ = 0, halfSkin2_;

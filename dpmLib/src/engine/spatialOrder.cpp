@@ -54,7 +54,7 @@ void HardSphereEngine<D, Rough>::reorder()
         for (int e = 0; e < n; ++e) out[e] = v[engineOf[key[e].second]];
         return out;
     };
-    count_ = permuted(count_);
+    ev_ = permuted(ev_);     // the counts; the events are predicted anew after a reorder
     if (!lastCollision_.empty()) lastCollision_ = permuted(lastCollision_);
     for (int e = 0; e < n; ++e) order_[e] = key[e].second;
     copyConstants();

@@ -82,9 +82,9 @@ private:
     EventQueue queue_;
     //- Hot per-particle state, one cache line for disks and spheres: position at time t,
     //  velocity and radius, all a pair prediction reads of a neighbour. Loaded from the
-    //  store before a step, written back after.
-    //- In 2-D the list centre fills the line's spare 16 bytes (a particle's own events read it); in
-    //  3-D it lives apart (rb_), which the empty base costs nothing for.
+    //  store before a step, written back after. In 2-D the list centre fills the line's spare
+    //  16 bytes (a particle's own events read it); in 3-D it lives apart in rb_ (the empty base
+    //  takes no space).
     struct InlineCentre { double c[D]; };
     struct NoCentre {};
     struct alignas(64) Hot : std::conditional_t<D == 2, InlineCentre, NoCentre>

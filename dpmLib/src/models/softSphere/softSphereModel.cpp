@@ -23,6 +23,20 @@ namespace {
 //  twice as slow as one on the bubbling bed, docs/benchmarks.md).
 constexpr long parallelMinimum = 4096;
 
+//- Whether listed pair c is apart (centre distance at least the sum of the radii; no square root):
+//  most listed pairs are, and a pair that stops touching loses its spring here. Inline in the
+//  pair loops, so that a pair apart costs no call and no result (pairForce repeats the test).
+template<int D>
+inline bool apart(const ParticleStore<D>& p, const Box<D>& box, PairContact& c)
+{
+    double r2 = 0;
+    for (int d = 0; d < D; ++d) { const double x = box.minImage(d, p.r[d][c.i] - p.r[d][c.j]); r2 += x*x; }
+    const double sigma = p.radius[c.i] + p.radius[c.j];
+    if (r2 < sigma*sigma) return false;
+    if (c.touching) { c.touching = false; c.xi = {}; }
+    return true;
+}
+
 } // namespace
 
 //- Sub-steps per contact below which the integration is not trusted (refused).
@@ -259,6 +273,7 @@ void SoftSphereModel<D>::computeForces(double acting)
             #pragma omp for schedule(static)
             for (long k = 0; k < nPairs; ++k)
             {
+                if (apart(p_, box_, pairs[k])) continue;
                 const PairResult r = pairForce(pairs[k], acting);
                 if (r.touching) mine.push_back({k, r});
             }
@@ -269,17 +284,22 @@ void SoftSphereModel<D>::computeForces(double acting)
     else        // one thread: each pair summed as it is computed (the same order, no buffer)
 #endif
     {
-        for (long k = 0; k < nPairs; ++k) addPair(pairs[k], pairForce(pairs[k], acting));
+        for (long k = 0; k < nPairs; ++k)
+            if (!apart(p_, box_, pairs[k])) addPair(pairs[k], pairForce(pairs[k], acting));
     }
     for (int w = 0; w < 2*D; ++w)
     {
         if (!box_.hasWall(w)) continue;
+        const std::vector<char>& touching = wallTouching_[w];
         for (std::size_t i = 0; i < p_.size(); ++i)
         {
-            if (box_.wallDistance(w, p_.r[w/2][i]) < 0)
+            const double dist = box_.wallDistance(w, p_.r[w/2][i]);
+            if (dist < 0)
                 throw Error("softSphere: particle " + std::to_string(p_.id[i]) + " has passed through wall "
                             + std::to_string(w) + " at t = " + std::to_string(time_)
                             + " s: the sub-step is too long for the impact speeds; raise stepsPerContact or kn");
+            // most particles are apart from the wall and were apart before: nothing to do or undo
+            if (dist >= p_.radius[i] && !touching[i]) continue;
             wallForce(i, w, acting);
         }
     }

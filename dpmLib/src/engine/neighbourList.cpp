@@ -163,7 +163,7 @@ void NeighbourList<D>::findNeighbours(int i, const std::vector<double>& radius, 
     double ci[D];
     for (int d = 0; d < D; ++d) { c[d] = c_[d].data(); ci[d] = c_[d][i]; }
     const double* const R = radius.data();
-    const double Ri = R[i] + skin_;
+    const double Ri = R[i];
     const Box<D>& box = box_;
     int m = 0;
     bool overflowed = false;
@@ -175,7 +175,7 @@ void NeighbourList<D>::findNeighbours(int i, const std::vector<double>& radius, 
             const double dx = box.minImage(d, ci[d] - c[d][j]);
             r2 += dx*dx;
         }
-        const double cut = Ri + R[j];
+        const double cut = Ri + R[j] + skin_;
         found[m] = j;
         m += r2 < cut*cut;
         if (m > capacity_) { overflowed = true; m = capacity_; }

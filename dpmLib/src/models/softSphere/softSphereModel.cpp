@@ -25,14 +25,15 @@ constexpr long parallelMinimum = 4096;
 
 //- Whether listed pair c is apart (centre distance at least the sum of the radii; no square root):
 //  most listed pairs are, and a pair that stops touching loses its spring here. Inline in the
-//  pair loops, so that a pair apart costs no call and no result (pairForce repeats the test).
+//  pair loops, so that a pair apart costs no call and no result. pairForce's own test, in the same
+//  arithmetic (a NaN distance is not apart: pairForce reports it).
 template<int D>
 inline bool apart(const ParticleStore<D>& p, const Box<D>& box, PairContact& c)
 {
-    double r2 = 0;
-    for (int d = 0; d < D; ++d) { const double x = box.minImage(d, p.r[d][c.i] - p.r[d][c.j]); r2 += x*x; }
-    const double sigma = p.radius[c.i] + p.radius[c.j];
-    if (r2 < sigma*sigma) return false;
+    Vec<D> x;
+    for (int d = 0; d < D; ++d) x[d] = box.minImage(d, p.r[d][c.i] - p.r[d][c.j]);
+    const double Ri = p.radius[c.i], Rj = p.radius[c.j], r2 = x.squaredNorm();
+    if (!(r2 >= (Ri + Rj)*(Ri + Rj))) return false;
     if (c.touching) { c.touching = false; c.xi = {}; }
     return true;
 }
